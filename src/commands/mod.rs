@@ -1,0 +1,5 @@
+//! One module per subcommand: flags, wiring to the libraries, output.
+
+pub mod fk;
+pub mod ik;
+pub mod workspace;

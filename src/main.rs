@@ -1,0 +1,47 @@
+//! The `stewart` command: kinematics, workspace and (later) scenario runs of a
+//! hydraulic Stewart platform test bench.
+//!
+//! Exit codes: 0 success (or every pass criterion met), 1 a pass criterion
+//! failed, 2 an error (bad input, unreachable pose, failed run).
+
+mod commands;
+mod model;
+mod units;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Test bench for hydraulic 6-DOF Stewart platforms.
+#[derive(Debug, Parser)]
+#[command(name = "stewart", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Leg lengths of a pose (inverse kinematics).
+    Ik(commands::ik::Args),
+    /// Pose of a set of leg lengths (forward kinematics).
+    Fk(commands::fk::Args),
+    /// Single-axis excursions of the model beside Table 1 of the seed paper.
+    Workspace(commands::workspace::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Ik(args) => commands::ik::run(&args),
+        Command::Fk(args) => commands::fk::run(&args),
+        Command::Workspace(args) => commands::workspace::run(&args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            ExitCode::from(2)
+        }
+    }
+}
