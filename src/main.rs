@@ -26,6 +26,8 @@ enum Command {
     Ik(commands::ik::Args),
     /// Pose of a set of leg lengths (forward kinematics).
     Fk(commands::fk::Args),
+    /// Leg forces of a pose, velocity and acceleration (inverse dynamics).
+    Dynamics(commands::dynamics::Args),
     /// Single-axis excursions of the model beside Table 1 of the seed paper.
     Workspace(commands::workspace::Args),
 }
@@ -35,6 +37,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Ik(args) => commands::ik::run(&args),
         Command::Fk(args) => commands::fk::run(&args),
+        Command::Dynamics(args) => commands::dynamics::run(&args),
         Command::Workspace(args) => commands::workspace::run(&args),
     };
     match result {

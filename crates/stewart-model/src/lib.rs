@@ -19,6 +19,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod dynamics;
 pub mod error;
 pub mod geometry;
 pub mod inertia;

@@ -3,32 +3,9 @@
 mod common;
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use stewart_model::error::KinematicsError;
 use stewart_model::kinematics::{ForwardKinematics, leg_jacobian, leg_lengths, leg_rates};
 use stewart_model::pose::{Pose, Twist};
-use stewart_model::workspace::{boundary_along, is_reachable, single_axis_excursions};
-
-/// Random reachable poses spread over the whole workspace: a random
-/// direction in offset space (each axis scaled by its excursion), a uniform
-/// fraction of the distance to the boundary along it.
-fn random_reachable_poses(count: usize, seed: u64) -> Vec<Pose> {
-    let g = common::reference_rig();
-    let ex = single_axis_excursions(&g);
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..count)
-        .map(|_| {
-            let direction = Vector6::from_fn(|i, _| rng.random_range(-1.0..1.0) * ex[i].max);
-            let (reach, _) = boundary_along(&g, &direction);
-            let pose = g
-                .neutral_pose
-                .offset_by(&(direction * (reach * rng.random_range(0.0..1.0))));
-            assert!(is_reachable(&g, &pose));
-            pose
-        })
-        .collect()
-}
 
 #[test]
 fn forward_of_inverse_is_identity_on_10000_reachable_poses() {
@@ -36,7 +13,7 @@ fn forward_of_inverse_is_identity_on_10000_reachable_poses() {
     let fk = ForwardKinematics::default();
     let mut worst_position: f64 = 0.0;
     let mut worst_angle: f64 = 0.0;
-    for pose in random_reachable_poses(10_000, 1) {
+    for pose in common::random_reachable_poses(10_000, 1) {
         let lengths = leg_lengths(&g, &pose);
         let solution = fk
             .solve(&g, &lengths, &g.neutral_pose)
@@ -58,7 +35,7 @@ fn forward_of_inverse_is_identity_on_10000_reachable_poses() {
 fn jacobian_matches_central_finite_differences() {
     let g = common::reference_rig();
     let h = 1e-6;
-    for pose in random_reachable_poses(200, 2) {
+    for pose in common::random_reachable_poses(200, 2) {
         let j = leg_jacobian(&g, &pose);
         for k in 0..6 {
             let mut step = Vector6::zeros();
@@ -84,7 +61,7 @@ fn jacobian_matches_central_finite_differences() {
 #[test]
 fn leg_rates_are_the_jacobian_times_the_twist() {
     let g = common::reference_rig();
-    let pose = random_reachable_poses(1, 3)[0];
+    let pose = common::random_reachable_poses(1, 3)[0];
     let twist = Twist {
         linear: Vector3::new(0.1, -0.2, 0.05),
         angular: Vector3::new(0.3, 0.1, -0.2),
