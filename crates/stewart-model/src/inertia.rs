@@ -65,6 +65,25 @@ impl MassProperties {
         }
     }
 
+    /// The rigid union of `self` and `other`, both described in the same frame.
+    pub fn combined(&self, other: &Self) -> Self {
+        let mass = self.mass + other.mass;
+        if mass <= 0.0 {
+            return Self::zero();
+        }
+        let center_of_mass =
+            (self.center_of_mass * self.mass + other.center_of_mass * other.mass) / mass;
+        let about = |b: &Self| {
+            let d = b.center_of_mass - center_of_mass;
+            b.inertia_at_com + b.mass * (Matrix3::identity() * d.norm_squared() - d * d.transpose())
+        };
+        Self {
+            mass,
+            center_of_mass,
+            inertia_at_com: about(self) + about(other),
+        }
+    }
+
     /// Inertia tensor about the body frame's origin [kg·m²] (parallel axis theorem).
     pub fn inertia_at_origin(&self) -> Matrix3<f64> {
         let c = self.center_of_mass;

@@ -1,0 +1,88 @@
+//! Real-time factor of each plant at its chosen step (issue 4).
+//!
+//! One benchmark iteration is one 1 ms control period of the paper-model
+//! plant (mechanics with the leg springs, then the actuators): the real-time
+//! factor is 1 ms over the measured time. Targets: Rapier ≥ 50×, analytic
+//! ≥ 2000×. Figures in `benches/README.md`.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::Vector6;
+use stewart_sim::actuator::PaperActuatorParameters;
+use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
+use stewart_sim::mechanics::Mechanics;
+use stewart_sim::plant::PaperPlant;
+use stewart_sim::rapier::{RapierMechanics, RapierSettings};
+use stewart_sim::sensor::SensorSettings;
+
+fn run<M: Mechanics>(
+    c: &mut Criterion,
+    name: &str,
+    mechanics: M,
+    geometry: &stewart_model::geometry::Geometry,
+) {
+    let sensors =
+        SensorSettings::for_stroke(geometry.legs[0].length_min, geometry.legs[0].length_max);
+    let mut plant = PaperPlant::settled(
+        mechanics,
+        geometry,
+        [PaperActuatorParameters::default(); 6],
+        sensors,
+        1e-3,
+    )
+    .unwrap();
+    let hold = plant.truth().leg_forces;
+    let mut k = 0u64;
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            // A gentle 1 Hz input about the hold forces keeps the rig moving.
+            k += 1;
+            let tau = hold + Vector6::repeat(50.0 * (k as f64 * 2e-3 * std::f64::consts::PI).sin());
+            plant.step(black_box(&tau)).unwrap();
+            black_box(plant.sample())
+        })
+    });
+}
+
+fn plants(c: &mut Criterion) {
+    let path = Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/reference-rig.urdf"
+    ));
+    let g = stewart_model::urdf::load(path).expect("reference rig");
+    run(
+        c,
+        "plant_period/rapier",
+        RapierMechanics::new(&g, RapierSettings::default()),
+        &g,
+    );
+    run(
+        c,
+        "plant_period/rapier_1_iteration",
+        RapierMechanics::new(
+            &g,
+            RapierSettings {
+                solver_iterations: 1,
+                ..Default::default()
+            },
+        ),
+        &g,
+    );
+    run(
+        c,
+        "plant_period/analytic",
+        AnalyticMechanics::new(&g, AnalyticSettings::default()),
+        &g,
+    );
+    run(
+        c,
+        "plant_period/analytic_1_substep",
+        AnalyticMechanics::new(&g, AnalyticSettings { substeps: 1 }),
+        &g,
+    );
+}
+
+criterion_group!(benches, plants);
+criterion_main!(benches);

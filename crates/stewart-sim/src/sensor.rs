@@ -1,0 +1,251 @@
+//! The rig's leg sensors as the A/D card sees them: a position and a velocity
+//! transducer per leg, each on a 12-bit channel over ±10 V, with noise, delay
+//! and dropout.
+
+use std::collections::VecDeque;
+
+use nalgebra::Vector6;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::SimError;
+use crate::mechanics::LegMotion;
+
+/// Full scale of the A/D channels: ±10 V.
+pub const FULL_SCALE_VOLTS: f64 = 10.0;
+/// Resolution of the A/D: 12 bits.
+pub const COUNTS: u32 = 4096;
+
+/// Sensor settings, shared by the six legs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensorSettings {
+    /// Leg length at −10 V [m] (the shortest leg).
+    pub length_at_min: f64,
+    /// Leg length at +10 V [m] (the longest leg).
+    pub length_at_max: f64,
+    /// Leg rate at ±10 V [m/s]. Default 0.5.
+    pub rate_full_scale: f64,
+    /// Standard deviation of the voltage noise on each channel [V]. Default
+    /// 0.005 (about one count).
+    pub noise_volts: f64,
+    /// Transport delay in samples. Default 0.
+    pub delay_samples: usize,
+    /// Probability that a sample is lost (the previous value is kept and the
+    /// sample flagged). Default 0.
+    pub dropout_probability: f64,
+    /// Seed of the noise and dropout generator.
+    pub seed: u64,
+}
+
+impl SensorSettings {
+    /// Settings with the stroke `[length_min, length_max]` [m] mapped onto ±10 V
+    /// and the documented defaults elsewhere.
+    pub fn for_stroke(length_min: f64, length_max: f64) -> Self {
+        Self {
+            length_at_min: length_min,
+            length_at_max: length_max,
+            rate_full_scale: 0.5,
+            noise_volts: 0.005,
+            delay_samples: 0,
+            dropout_probability: 0.0,
+            seed: 0,
+        }
+    }
+
+    /// Checks ranges.
+    ///
+    /// # Errors
+    /// [`SimError::BadParameter`] naming the field.
+    pub fn validate(&self) -> Result<(), SimError> {
+        let bad = |field, value, why| Err(SimError::BadParameter { field, value, why });
+        if self.length_at_max.is_nan() || self.length_at_max <= self.length_at_min {
+            return bad(
+                "length_at_max",
+                self.length_at_max,
+                "must exceed length_at_min",
+            );
+        }
+        if !(self.rate_full_scale.is_finite() && self.rate_full_scale > 0.0) {
+            return bad(
+                "rate_full_scale",
+                self.rate_full_scale,
+                "must be finite and positive",
+            );
+        }
+        if !(self.noise_volts.is_finite() && self.noise_volts >= 0.0) {
+            return bad("noise_volts", self.noise_volts, "must be finite and ≥ 0");
+        }
+        if !(0.0..=1.0).contains(&self.dropout_probability) {
+            return bad(
+                "dropout_probability",
+                self.dropout_probability,
+                "must be in [0, 1]",
+            );
+        }
+        Ok(())
+    }
+}
+
+/// One sample of the leg sensors, in SI after the A/D.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegSample {
+    /// Measured leg lengths [m].
+    pub length: Vector6<f64>,
+    /// Measured leg rates [m/s].
+    pub rate: Vector6<f64>,
+    /// Raw A/D counts of the length channels (0…4095).
+    pub length_counts: [u16; 6],
+    /// True where this sample was lost and the previous one is repeated.
+    pub dropped: [bool; 6],
+}
+
+/// The sensor chain: transducer → noise → delay → 12-bit A/D → dropout.
+#[derive(Debug, Clone)]
+pub struct LegSensors {
+    settings: SensorSettings,
+    rng: ChaCha8Rng,
+    pipeline: VecDeque<LegMotion>,
+    last: Option<LegSample>,
+}
+
+/// Volts → counts of a 12-bit converter over ±10 V, saturating.
+pub fn volts_to_counts(volts: f64) -> u16 {
+    let x = ((volts + FULL_SCALE_VOLTS) / (2.0 * FULL_SCALE_VOLTS) * COUNTS as f64).floor();
+    x.clamp(0.0, (COUNTS - 1) as f64) as u16
+}
+
+/// Counts → volts at the centre of the count's interval.
+pub fn counts_to_volts(counts: u16) -> f64 {
+    (counts as f64 + 0.5) / COUNTS as f64 * 2.0 * FULL_SCALE_VOLTS - FULL_SCALE_VOLTS
+}
+
+impl LegSensors {
+    /// The sensor chain.
+    ///
+    /// # Errors
+    /// [`SimError::BadParameter`] for a setting out of range.
+    pub fn new(settings: SensorSettings) -> Result<Self, SimError> {
+        settings.validate()?;
+        Ok(Self {
+            settings,
+            rng: ChaCha8Rng::seed_from_u64(settings.seed),
+            pipeline: VecDeque::new(),
+            last: None,
+        })
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &SensorSettings {
+        &self.settings
+    }
+
+    fn gaussian(&mut self) -> f64 {
+        // Box–Muller: two uniforms give one standard normal.
+        let u1: f64 = self.rng.random_range(f64::EPSILON..1.0);
+        let u2: f64 = self.rng.random_range(0.0..1.0);
+        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+    }
+
+    /// Samples the true leg motion `truth`; returns what the A/D reads.
+    pub fn sample(&mut self, truth: &LegMotion) -> LegSample {
+        self.pipeline.push_back(*truth);
+        while self.pipeline.len() > self.settings.delay_samples + 1 {
+            self.pipeline.pop_front();
+        }
+        let seen = *self.pipeline.front().expect("just pushed");
+        let s = self.settings;
+        let span = s.length_at_max - s.length_at_min;
+        let mut out = LegSample {
+            length: Vector6::zeros(),
+            rate: Vector6::zeros(),
+            length_counts: [0; 6],
+            dropped: [false; 6],
+        };
+        for i in 0..6 {
+            let dropped = s.dropout_probability > 0.0
+                && self.rng.random_range(0.0..1.0) < s.dropout_probability;
+            if let (true, Some(last)) = (dropped, self.last) {
+                out.length[i] = last.length[i];
+                out.rate[i] = last.rate[i];
+                out.length_counts[i] = last.length_counts[i];
+                out.dropped[i] = true;
+                continue;
+            }
+            let volts = -FULL_SCALE_VOLTS
+                + 2.0 * FULL_SCALE_VOLTS * (seen.length[i] - s.length_at_min) / span;
+            let counts = volts_to_counts(volts + s.noise_volts * self.gaussian());
+            out.length_counts[i] = counts;
+            out.length[i] = s.length_at_min
+                + (counts_to_volts(counts) + FULL_SCALE_VOLTS) / (2.0 * FULL_SCALE_VOLTS) * span;
+            let rate_volts = seen.rate[i] / s.rate_full_scale * FULL_SCALE_VOLTS
+                + s.noise_volts * self.gaussian();
+            out.rate[i] =
+                counts_to_volts(volts_to_counts(rate_volts)) / FULL_SCALE_VOLTS * s.rate_full_scale;
+        }
+        self.last = Some(out);
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn motion(length: f64, rate: f64) -> LegMotion {
+        LegMotion {
+            length: Vector6::repeat(length),
+            rate: Vector6::repeat(rate),
+        }
+    }
+
+    #[test]
+    fn quantisation_error_is_at_most_half_a_count() {
+        let settings = SensorSettings {
+            noise_volts: 0.0,
+            ..SensorSettings::for_stroke(0.5, 0.75)
+        };
+        let mut s = LegSensors::new(settings).unwrap();
+        let lsb = 0.25 / COUNTS as f64;
+        for k in 0..1000 {
+            let l = 0.5 + 0.25 * k as f64 / 1000.0;
+            let m = s.sample(&motion(l, 0.1));
+            assert!(
+                (m.length[0] - l).abs() <= 0.5 * lsb + 1e-15,
+                "{l}: {}",
+                m.length[0]
+            );
+        }
+        assert_eq!(volts_to_counts(-20.0), 0);
+        assert_eq!(volts_to_counts(20.0), 4095);
+    }
+
+    #[test]
+    fn delay_and_dropout_behave_as_set() {
+        let settings = SensorSettings {
+            noise_volts: 0.0,
+            delay_samples: 3,
+            ..SensorSettings::for_stroke(0.5, 0.75)
+        };
+        let mut s = LegSensors::new(settings).unwrap();
+        let readings: Vec<f64> = (0..8)
+            .map(|k| s.sample(&motion(0.5 + 0.01 * k as f64, 0.0)).length[0])
+            .collect();
+        assert!((readings[7] - 0.54).abs() < 1e-4, "{readings:?}");
+        let settings = SensorSettings {
+            dropout_probability: 1.0,
+            ..SensorSettings::for_stroke(0.5, 0.75)
+        };
+        let mut s = LegSensors::new(settings).unwrap();
+        let first = s.sample(&motion(0.6, 0.0));
+        let second = s.sample(&motion(0.7, 0.0));
+        assert!(second.dropped.iter().all(|d| *d));
+        assert_eq!(first.length, second.length);
+        assert!(
+            LegSensors::new(SensorSettings {
+                dropout_probability: 2.0,
+                ..settings
+            })
+            .is_err()
+        );
+    }
+}
