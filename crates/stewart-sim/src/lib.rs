@@ -9,4 +9,5 @@ pub mod error;
 pub mod mechanics;
 pub mod plant;
 pub mod rapier;
+pub mod rig;
 pub mod sensor;

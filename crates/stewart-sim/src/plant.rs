@@ -136,6 +136,11 @@ impl<M: Mechanics> PaperPlant<M> {
         }
     }
 
+    /// The sensor chain (fault injection).
+    pub fn sensors_mut(&mut self) -> &mut LegSensors {
+        &mut self.sensors
+    }
+
     /// The mechanics, to swap the payload or read more.
     pub fn mechanics_mut(&mut self) -> &mut M {
         &mut self.mechanics

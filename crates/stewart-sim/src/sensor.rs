@@ -99,9 +99,27 @@ pub struct LegSample {
     pub dropped: [bool; 6],
 }
 
+/// A fault injected into one leg's length channel (legs 0-based here).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SensorFault {
+    /// The channel repeats its last reading from now on.
+    Freeze {
+        /// Leg index 0…5.
+        leg: usize,
+    },
+    /// The reading is offset by `offset` [m] from now on.
+    Offset {
+        /// Leg index 0…5.
+        leg: usize,
+        /// Offset [m].
+        offset: f64,
+    },
+}
+
 /// The sensor chain: transducer → noise → delay → 12-bit A/D → dropout.
 #[derive(Debug, Clone)]
 pub struct LegSensors {
+    faults: Vec<SensorFault>,
     settings: SensorSettings,
     rng: ChaCha8Rng,
     pipeline: VecDeque<LegMotion>,
@@ -127,11 +145,17 @@ impl LegSensors {
     pub fn new(settings: SensorSettings) -> Result<Self, SimError> {
         settings.validate()?;
         Ok(Self {
+            faults: Vec::new(),
             settings,
             rng: ChaCha8Rng::seed_from_u64(settings.seed),
             pipeline: VecDeque::new(),
             last: None,
         })
+    }
+
+    /// Injects a fault from the next sample on.
+    pub fn inject(&mut self, fault: SensorFault) {
+        self.faults.push(fault);
     }
 
     /// The settings.
@@ -181,6 +205,18 @@ impl LegSensors {
                 + s.noise_volts * self.gaussian();
             out.rate[i] =
                 counts_to_volts(volts_to_counts(rate_volts)) / FULL_SCALE_VOLTS * s.rate_full_scale;
+        }
+        for fault in &self.faults {
+            match *fault {
+                SensorFault::Freeze { leg } => {
+                    if let Some(last) = self.last {
+                        out.length[leg] = last.length[leg];
+                        out.rate[leg] = last.rate[leg];
+                        out.length_counts[leg] = last.length_counts[leg];
+                    }
+                }
+                SensorFault::Offset { leg, offset } => out.length[leg] += offset,
+            }
         }
         self.last = Some(out);
         out

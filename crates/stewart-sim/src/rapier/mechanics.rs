@@ -86,6 +86,8 @@ impl RapierMechanics {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -settings.gravity);
         world.integration_parameters.num_solver_iterations = settings.solver_iterations;
+        // No colliders: nothing for continuous collision detection to do.
+        world.integration_parameters.max_ccd_substeps = 0;
         let base = world.insert_body(RigidBodyBuilder::fixed());
         let platform = world.insert_body(
             RigidBodyBuilder::dynamic()

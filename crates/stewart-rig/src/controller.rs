@@ -1,0 +1,46 @@
+//! The controller interface: a sample and a reference in, a command out.
+
+use nalgebra::Vector6;
+
+use crate::sample::{SensorSample, ValveCommand};
+
+/// The reference at one instant, in leg space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference {
+    /// Time [s].
+    pub time: f64,
+    /// Desired leg length and its first four time derivatives:
+    /// `[q_d, q̇_d, q̈_d, q⃛_d, q⁗_d]` in [m], [m/s], [m/s²], [m/s³], [m/s⁴].
+    /// Backstepping needs all four.
+    pub leg: [Vector6<f64>; 5],
+}
+
+/// Named internal signals of a controller, for recording: estimates, errors,
+/// the Lyapunov function. Each has a unit in its name where it has one.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Signals {
+    /// `(name, value)` pairs, stable from one period to the next.
+    pub values: Vec<(String, f64)>,
+}
+
+impl Signals {
+    /// Adds one signal.
+    pub fn push(&mut self, name: impl Into<String>, value: f64) {
+        self.values.push((name.into(), value));
+    }
+}
+
+/// A tracking controller. It sees the sensor sample and the reference, and
+/// returns valve commands; it never touches the rig.
+pub trait Controller {
+    /// The command for this period.
+    fn update(&mut self, sample: &SensorSample, reference: &Reference) -> ValveCommand;
+
+    /// Back to the initial state (estimates, integrators).
+    fn reset(&mut self);
+
+    /// Internal signals after the last update; none by default.
+    fn signals(&self) -> Signals {
+        Signals::default()
+    }
+}

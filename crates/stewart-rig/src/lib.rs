@@ -1,0 +1,25 @@
+//! The bench's hardware boundary: the [`Rig`](rig::Rig) trait that simulated
+//! plants and real valve cards implement, the [`Controller`](controller::Controller)
+//! trait, the one [step loop](step_loop) every run uses, and the
+//! [safety supervisor](supervisor) that wraps any rig.
+//!
+//! Plain data crosses the boundaries: a [`SensorSample`](sample::SensorSample)
+//! in, a [`ValveCommand`](sample::ValveCommand) out. Nothing here knows about a
+//! simulator.
+#![warn(missing_docs)]
+
+pub mod controller;
+pub mod dummy;
+pub mod rig;
+pub mod sample;
+pub mod step_loop;
+pub mod supervisor;
+
+/// The types most callers need.
+pub mod prelude {
+    pub use crate::controller::{Controller, Reference, Signals};
+    pub use crate::rig::{Lifecycle, Rig, RigError, RigInfo, Severity};
+    pub use crate::sample::{SensorSample, ValveCommand};
+    pub use crate::step_loop::{LoopConfig, NoObserver, Observer, RunOutcome, RunReport, run};
+    pub use crate::supervisor::{SafetyConfig, SafetyEvent, Supervisor};
+}

@@ -1,0 +1,33 @@
+//! The plain data that crosses the hardware boundary.
+
+use nalgebra::Vector6;
+
+/// One timestamped reading of the leg sensors, in SI after the A/D.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensorSample {
+    /// Time of the reading [s], on the rig's clock (simulated or wall).
+    pub time: f64,
+    /// Leg lengths, joint centre to joint centre [m].
+    pub leg_length: Vector6<f64>,
+    /// Leg extension rates [m/s].
+    pub leg_rate: Vector6<f64>,
+    /// True where the channel's sample was lost and the previous one repeated.
+    pub dropped: [bool; 6],
+}
+
+/// The six valve commands, in the units the D/A drives: volts, ±10 V full
+/// scale. Zero is the safe output (valves centred).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ValveCommand {
+    /// Command per leg [V].
+    pub volts: Vector6<f64>,
+}
+
+impl ValveCommand {
+    /// All six channels at zero volts.
+    pub fn zero() -> Self {
+        Self {
+            volts: Vector6::zeros(),
+        }
+    }
+}

@@ -1,0 +1,153 @@
+//! A simulated plant behind the [`Rig`] trait: the servo amplifier turns
+//! the D/A's volts into the actuator input, `wait` advances the physics one
+//! period.
+
+use nalgebra::Vector6;
+use stewart_model::geometry::Geometry;
+use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity};
+use stewart_rig::sample::{SensorSample, ValveCommand};
+
+use crate::mechanics::Mechanics;
+use crate::plant::{PaperPlant, PlantTruth};
+use crate::sensor::SensorFault;
+
+/// Full scale of the D/A [V].
+pub const MAX_VOLTS: f64 = 10.0;
+
+/// The paper-model plant as a rig. The amplifier maps volts to `τ` [N] by
+/// `newtons_per_volt`.
+pub struct SimRig<M: Mechanics> {
+    plant: PaperPlant<M>,
+    newtons_per_volt: f64,
+    command: Vector6<f64>,
+    state: Lifecycle,
+    length_min: [f64; 6],
+    length_max: [f64; 6],
+    extremes: Option<(Vector6<f64>, Vector6<f64>)>,
+}
+
+impl<M: Mechanics> SimRig<M> {
+    /// The rig around `plant`, for the rig `geometry`.
+    pub fn new(plant: PaperPlant<M>, geometry: &Geometry, newtons_per_volt: f64) -> Self {
+        Self {
+            plant,
+            newtons_per_volt,
+            command: Vector6::zeros(),
+            state: Lifecycle::Unconfigured,
+            length_min: geometry.lengths_min(),
+            length_max: geometry.lengths_max(),
+            extremes: None,
+        }
+    }
+
+    /// The simulation's full state, for recorders and tests; never for a
+    /// controller.
+    pub fn truth(&self) -> PlantTruth {
+        self.plant.truth()
+    }
+
+    /// The shortest and longest true leg lengths reached so far [m], to check
+    /// that no leg met an end stop.
+    pub fn stroke_extremes(&self) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        self.extremes
+    }
+
+    /// Injects a sensor fault (scenario faults, tests).
+    pub fn inject_sensor_fault(&mut self, fault: SensorFault) {
+        self.plant.sensors_mut().inject(fault);
+    }
+
+    /// The amplifier gain [N/V].
+    pub fn newtons_per_volt(&self) -> f64 {
+        self.newtons_per_volt
+    }
+
+    fn expect(&self, call: &'static str, allowed: &[Lifecycle]) -> Result<(), RigError> {
+        if allowed.contains(&self.state) {
+            Ok(())
+        } else {
+            Err(RigError::Lifecycle {
+                call,
+                state: self.state,
+            })
+        }
+    }
+}
+
+impl<M: Mechanics> Rig for SimRig<M> {
+    fn info(&self) -> RigInfo {
+        RigInfo {
+            period: self.plant.period(),
+            length_min: self.length_min,
+            length_max: self.length_max,
+            max_volts: MAX_VOLTS,
+        }
+    }
+
+    fn state(&self) -> Lifecycle {
+        self.state
+    }
+
+    fn configure(&mut self) -> Result<(), RigError> {
+        self.expect("configure", &[Lifecycle::Unconfigured, Lifecycle::Inactive])?;
+        self.command = Vector6::zeros();
+        self.state = Lifecycle::Inactive;
+        Ok(())
+    }
+
+    fn activate(&mut self) -> Result<(), RigError> {
+        self.expect("activate", &[Lifecycle::Inactive])?;
+        self.state = Lifecycle::Active;
+        Ok(())
+    }
+
+    fn read(&mut self) -> Result<SensorSample, RigError> {
+        self.expect(
+            "read",
+            &[Lifecycle::Inactive, Lifecycle::Active, Lifecycle::Parking],
+        )?;
+        let time = self.plant.truth().time;
+        let s = self.plant.sample();
+        Ok(SensorSample {
+            time,
+            leg_length: s.length,
+            leg_rate: s.rate,
+            dropped: s.dropped,
+        })
+    }
+
+    fn write(&mut self, command: &ValveCommand) -> Result<(), RigError> {
+        self.expect("write", &[Lifecycle::Active, Lifecycle::Parking])?;
+        self.command = command.volts;
+        Ok(())
+    }
+
+    fn wait(&mut self) -> Result<(), RigError> {
+        self.expect("wait", &[Lifecycle::Active, Lifecycle::Parking])?;
+        let tau = self.command * self.newtons_per_volt;
+        self.plant.step(&tau).map_err(|e| RigError::Hardware {
+            message: e.to_string(),
+            severity: Severity::Stop,
+        })?;
+        let q = self.plant.truth().legs.length;
+        self.extremes = Some(match self.extremes {
+            None => (q, q),
+            Some((lo, hi)) => (lo.inf(&q), hi.sup(&q)),
+        });
+        Ok(())
+    }
+
+    fn park(&mut self) -> Result<(), RigError> {
+        self.expect("park", &[Lifecycle::Active])?;
+        self.state = Lifecycle::Parking;
+        Ok(())
+    }
+
+    fn deactivate(&mut self) -> Result<(), RigError> {
+        self.command = Vector6::zeros();
+        if matches!(self.state, Lifecycle::Active | Lifecycle::Parking) {
+            self.state = Lifecycle::Inactive;
+        }
+        Ok(())
+    }
+}
