@@ -81,6 +81,9 @@ impl Controller for LegPd {
                     volts: Vector6::repeat(f64::NAN),
                 };
             }
+            Some((t, "slow")) if sample.time >= t => {
+                std::thread::sleep(std::time::Duration::from_millis(3))
+            }
             _ => {}
         }
         let force = self.hold
