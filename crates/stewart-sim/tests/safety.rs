@@ -568,3 +568,59 @@ fn dropping_an_active_supervisor_zeroes_the_outputs_even_when_unwinding() {
         vec!["write 1".to_string(), "zero".to_string()]
     );
 }
+
+#[test]
+fn controller_panic_parks_the_rapier_plant_too() {
+    use stewart_sim::rapier::{RapierMechanics, RapierSettings};
+    let g = rig();
+    let sensors = SensorSettings {
+        seed: 7,
+        ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
+    };
+    let plant = PaperPlant::settled(
+        RapierMechanics::new(&g, RapierSettings::default()),
+        &g,
+        [PaperActuatorParameters::default(); 6],
+        sensors,
+        1e-3,
+    )
+    .unwrap();
+    let mut rig = Supervisor::new(
+        SimRig::new(plant, &g, NEWTONS_PER_VOLT),
+        SafetyConfig::default(),
+    );
+    let mut c = LegPd {
+        fail_at: Some((0.5, "panic")),
+        ..LegPd::new(&g)
+    };
+    let report = run(
+        &mut rig,
+        &mut c,
+        &heave(&g, 0.02),
+        &LoopConfig {
+            duration: 1.0,
+            deadline: None,
+        },
+        &AtomicBool::new(false),
+        &mut NoObserver,
+    )
+    .unwrap();
+    expect_fault(&report, None, |r| {
+        matches!(r, FaultReason::ControllerPanicked(_))
+    });
+    let (lo, hi) = rig.inner().stroke_extremes().unwrap();
+    for i in 0..6 {
+        assert!(
+            lo[i] > g.legs[i].length_min + 1e-3 && hi[i] < g.legs[i].length_max - 1e-3,
+            "leg {} met an end stop",
+            i + 1
+        );
+        let q = rig.inner().truth().legs.length[i];
+        assert!(
+            (q - g.legs[i].length_min - SafetyConfig::default().park_margin).abs() < 3e-3,
+            "leg {} parked at {q}",
+            i + 1
+        );
+    }
+    assert_eq!(rig.state(), Lifecycle::Inactive);
+}

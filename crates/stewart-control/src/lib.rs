@@ -1,0 +1,15 @@
+//! Controllers of the Stewart bench behind the
+//! [`Controller`](stewart_rig::controller::Controller) trait.
+//!
+//! - [`projection`]: the smooth projection of the seed paper's Section III;
+//! - [`pid`]: independent per-leg PID with gravity feedforward, the baseline
+//!   rigs ship with;
+//! - [`computed_torque`]: computed torque with nominal parameters.
+#![warn(missing_docs)]
+
+pub mod computed_torque;
+pub mod estimator;
+pub mod jet;
+pub mod pid;
+pub mod projection;
+pub mod trajectory;
