@@ -6,6 +6,8 @@
 
 mod commands;
 mod model;
+mod runner;
+mod scenario;
 mod units;
 
 use std::process::ExitCode;
@@ -26,6 +28,8 @@ enum Command {
     Ik(commands::ik::Args),
     /// Pose of a set of leg lengths (forward kinematics).
     Fk(commands::fk::Args),
+    /// Run a scenario headless: metrics, time series, verdict.
+    Run(commands::run::Args),
     /// Leg forces of a pose, velocity and acceleration (inverse dynamics).
     Dynamics(commands::dynamics::Args),
     /// Single-axis excursions of the model beside Table 1 of the seed paper.
@@ -37,6 +41,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Ik(args) => commands::ik::run(&args),
         Command::Fk(args) => commands::fk::run(&args),
+        Command::Run(args) => commands::run::run(&args),
         Command::Dynamics(args) => commands::dynamics::run(&args),
         Command::Workspace(args) => commands::workspace::run(&args),
     };

@@ -3,4 +3,5 @@
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
+pub mod run;
 pub mod workspace;

@@ -24,6 +24,8 @@ pub struct SimRig<M: Mechanics> {
     length_min: [f64; 6],
     length_max: [f64; 6],
     extremes: Option<(Vector6<f64>, Vector6<f64>)>,
+    scheduled: Vec<(f64, SensorFault)>,
+    truth_log: Option<Vec<PlantTruth>>,
 }
 
 impl<M: Mechanics> SimRig<M> {
@@ -37,6 +39,8 @@ impl<M: Mechanics> SimRig<M> {
             length_min: geometry.lengths_min(),
             length_max: geometry.lengths_max(),
             extremes: None,
+            scheduled: Vec::new(),
+            truth_log: None,
         }
     }
 
@@ -50,6 +54,21 @@ impl<M: Mechanics> SimRig<M> {
     /// that no leg met an end stop.
     pub fn stroke_extremes(&self) -> Option<(Vector6<f64>, Vector6<f64>)> {
         self.extremes
+    }
+
+    /// Schedules a sensor fault at simulated time `at` [s].
+    pub fn schedule_sensor_fault(&mut self, at: f64, fault: SensorFault) {
+        self.scheduled.push((at, fault));
+    }
+
+    /// Keeps the truth of every period from now on, for metrics.
+    pub fn record_truth(&mut self) {
+        self.truth_log.get_or_insert_with(Vec::new);
+    }
+
+    /// The truth of every period since [`SimRig::record_truth`].
+    pub fn truth_log(&self) -> &[PlantTruth] {
+        self.truth_log.as_deref().unwrap_or(&[])
     }
 
     /// Injects a sensor fault (scenario faults, tests).
@@ -129,7 +148,19 @@ impl<M: Mechanics> Rig for SimRig<M> {
             message: e.to_string(),
             severity: Severity::Stop,
         })?;
-        let q = self.plant.truth().legs.length;
+        let truth = self.plant.truth();
+        let q = truth.legs.length;
+        self.scheduled.retain(|(at, fault)| {
+            if truth.time + 1e-12 >= *at {
+                self.plant.sensors_mut().inject(*fault);
+                false
+            } else {
+                true
+            }
+        });
+        if let Some(log) = &mut self.truth_log {
+            log.push(truth);
+        }
         self.extremes = Some(match self.extremes {
             None => (q, q),
             Some((lo, hi)) => (lo.inf(&q), hi.sup(&q)),

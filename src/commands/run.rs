@@ -1,0 +1,73 @@
+//! `stewart run`: play a scenario headless, write its figures, give a verdict.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use anyhow::{Context, Result};
+
+use crate::runner::run_scenario;
+use crate::scenario::Scenario;
+
+/// Flags of `stewart run`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The scenario file (TOML, see docs/scenarios.md).
+    pub scenario: PathBuf,
+    /// Output folder for metrics.json and timeseries.csv. Default
+    /// `out/<scenario name>`.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// Runs the command: 0 when every criterion passes, 1 when one fails.
+pub fn run(args: &Args) -> Result<ExitCode> {
+    let scenario = Scenario::load(&args.scenario)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
+    // Ctrl-C and SIGTERM set the flag; the loop parks the rig and the
+    // metrics are still written, marked incomplete.
+    let stop = Arc::new(AtomicBool::new(false));
+    for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        signal_hook::flag::register(signal, stop.clone())
+            .context("installing the signal handler")?;
+    }
+    let quiet = !std::io::stderr().is_terminal();
+    let metrics = run_scenario(&scenario, &out, &stop, quiet)?;
+    let m = &metrics.json;
+    println!(
+        "{}: {} after {:.1} s simulated ({:.0}x real time); worst leg RMS error {:.4} mm; {}",
+        scenario.name,
+        m["outcome"].as_str().unwrap_or("?"),
+        m["simulated_s"].as_f64().unwrap_or(0.0),
+        m["real_time_factor"].as_f64().unwrap_or(0.0),
+        m["legs"].as_array().map_or(0.0, |l| l
+            .iter()
+            .filter_map(|x| x["rms_error_mm"].as_f64())
+            .fold(0.0, f64::max)),
+        if metrics.pass { "PASS" } else { "FAIL" }
+    );
+    for c in m["criteria"].as_array().into_iter().flatten() {
+        println!(
+            "  {:<28} limit {:>10.4}  value {:>10.4}  {}",
+            c["name"].as_str().unwrap_or(""),
+            c["limit"].as_f64().unwrap_or(0.0),
+            c["value"].as_f64().unwrap_or(0.0),
+            if c["pass"].as_bool() == Some(true) {
+                "pass"
+            } else {
+                "FAIL"
+            }
+        );
+    }
+    println!("metrics: {}", out.join("metrics.json").display());
+    Ok(if metrics.pass {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}

@@ -1,0 +1,215 @@
+//! `metrics.json` (schema version 1) and `timeseries.csv` of a run.
+//!
+//! Schema 1, every field always present:
+//!
+//! | field | meaning |
+//! |---|---|
+//! | `schema_version` | 1 |
+//! | `scenario`, `file` | name and path of the scenario |
+//! | `complete` | false when the run stopped early (fault, Ctrl-C) |
+//! | `outcome` | `completed`, `faulted` or `interrupted` |
+//! | `duration_s`, `simulated_s` | asked and simulated time, before parking |
+//! | `wall_time_s`, `real_time_factor` | cost of the run |
+//! | `window_start_s` | start of the window the error figures cover |
+//! | `legs[i]` | `leg`, `rms_error_mm`, `max_error_mm`, `final_error_mm`: true leg length against the reference |
+//! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
+//! | `saturation_time_s` | time with any valve command saturated |
+//! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
+//! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
+//! | `criteria` | per criterion: `name`, `limit`, `value`, `pass` |
+//! | `pass` | every criterion passed |
+
+use std::io::Write;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use nalgebra::Vector6;
+use serde_json::json;
+use stewart_rig::step_loop::{RunOutcome, RunReport};
+use stewart_sim::plant::PlantTruth;
+
+use crate::scenario::Scenario;
+
+/// Piston area assumed for the flow demand [m²] (63 mm bore, models/README.md).
+const PISTON_AREA: f64 = std::f64::consts::PI * 0.0315 * 0.0315;
+
+/// The figures of one run.
+#[derive(Debug, Clone)]
+pub struct Metrics {
+    /// The JSON document.
+    pub json: serde_json::Value,
+    /// Every criterion passed.
+    pub pass: bool,
+}
+
+fn stats(values: &[f64]) -> (f64, f64, f64) {
+    if values.is_empty() {
+        return (0.0, 0.0, 0.0);
+    }
+    let rms = (values.iter().map(|v| v * v).sum::<f64>() / values.len() as f64).sqrt();
+    let max = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    (rms, max, values[values.len() - 1].abs())
+}
+
+impl Metrics {
+    /// The figures of `report` and the truth log of the run.
+    pub fn compute(
+        scenario: &Scenario,
+        report: &RunReport,
+        truth: &[PlantTruth],
+        saturated_periods: usize,
+        wall_time: f64,
+    ) -> Self {
+        let g = &scenario.geometry;
+        let controlled = &truth[..report.periods.min(truth.len())];
+        let window: Vec<&PlantTruth> = controlled
+            .iter()
+            .filter(|t| t.time >= scenario.criteria.window_start)
+            .collect();
+        let mut leg_errors: Vec<Vec<f64>> =
+            (0..6).map(|_| Vec::with_capacity(window.len())).collect();
+        let mut dof_errors: Vec<Vec<f64>> =
+            (0..6).map(|_| Vec::with_capacity(window.len())).collect();
+        for t in &window {
+            let r = scenario.trajectory.reference(g, t.time);
+            let desired = scenario.trajectory.pose(g, t.time);
+            for (i, errors) in leg_errors.iter_mut().enumerate() {
+                errors.push(r.leg[0][i] - t.legs.length[i]);
+            }
+            let p = (t.pose.position - desired.position) * 1e3;
+            let (roll, pitch, yaw) =
+                (t.pose.orientation * desired.orientation.inverse()).euler_angles();
+            let e = [
+                p.x,
+                p.y,
+                p.z,
+                roll.to_degrees(),
+                pitch.to_degrees(),
+                yaw.to_degrees(),
+            ];
+            for (errors, value) in dof_errors.iter_mut().zip(e) {
+                errors.push(value);
+            }
+        }
+        let legs: Vec<_> = (0..6)
+            .map(|i| {
+                let (rms, max, fin) = stats(&leg_errors[i]);
+                json!({"leg": i + 1, "rms_error_mm": rms * 1e3, "max_error_mm": max * 1e3, "final_error_mm": fin * 1e3})
+            })
+            .collect();
+        let mut dof = serde_json::Map::new();
+        for (i, name) in ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+            .iter()
+            .enumerate()
+        {
+            let (rms, max, fin) = stats(&dof_errors[i]);
+            dof.insert(
+                (*name).into(),
+                json!({"rms": rms, "max": max, "final": fin}),
+            );
+        }
+        let worst_rms = (0..6).map(|i| stats(&leg_errors[i]).0).fold(0.0, f64::max);
+        let worst_max = (0..6).map(|i| stats(&leg_errors[i]).1).fold(0.0, f64::max);
+        let flow = controlled
+            .iter()
+            .map(|t| t.legs.rate.abs().sum() * PISTON_AREA)
+            .fold(0.0, f64::max)
+            * 60_000.0;
+        let faulted = matches!(report.outcome, RunOutcome::Faulted(_));
+        let c = &scenario.criteria;
+        let mut criteria = Vec::new();
+        if let Some(limit) = c.rms_leg_error {
+            criteria.push((
+                "rms_leg_error_mm",
+                limit * 1e3,
+                worst_rms * 1e3,
+                worst_rms <= limit,
+            ));
+        }
+        if let Some(limit) = c.max_leg_error {
+            criteria.push((
+                "max_leg_error_mm",
+                limit * 1e3,
+                worst_max * 1e3,
+                worst_max <= limit,
+            ));
+        }
+        if c.expect_supervisor_fault {
+            criteria.push((
+                "supervisor_fault_expected",
+                1.0,
+                f64::from(u8::from(faulted)),
+                faulted,
+            ));
+        } else if c.no_supervisor_fault {
+            criteria.push((
+                "no_supervisor_fault",
+                0.0,
+                report.events.len() as f64,
+                report.events.is_empty(),
+            ));
+        }
+        let pass = criteria.iter().all(|c| c.3);
+        let outcome = match report.outcome {
+            RunOutcome::Completed => "completed",
+            RunOutcome::Faulted(_) => "faulted",
+            RunOutcome::Interrupted => "interrupted",
+        };
+        let simulated = report.periods as f64 * scenario.period;
+        let json = json!({
+            "schema_version": 1,
+            "scenario": scenario.name,
+            "file": scenario.path.display().to_string(),
+            "complete": matches!(report.outcome, RunOutcome::Completed),
+            "outcome": outcome,
+            "duration_s": scenario.duration,
+            "simulated_s": simulated,
+            "wall_time_s": wall_time,
+            "real_time_factor": if wall_time > 0.0 { simulated / wall_time } else { 0.0 },
+            "window_start_s": c.window_start,
+            "legs": legs,
+            "dof": dof,
+            "saturation_time_s": saturated_periods as f64 * scenario.period,
+            "peak_flow_demand_l_min": flow,
+            "events": report.events.iter().map(|e| json!({"time_s": e.time, "leg": e.leg, "reason": e.reason.to_string()})).collect::<Vec<_>>(),
+            "criteria": criteria.iter().map(|(n, l, v, p)| json!({"name": n, "limit": l, "value": v, "pass": p})).collect::<Vec<_>>(),
+            "pass": pass,
+        });
+        Self { json, pass }
+    }
+
+    /// Writes `metrics.json` and `timeseries.csv` (every 10th period) into `out`.
+    ///
+    /// # Errors
+    /// When a file cannot be written.
+    pub fn write(&self, out: &Path, scenario: &Scenario, truth: &[PlantTruth]) -> Result<()> {
+        let path = out.join("metrics.json");
+        std::fs::write(&path, serde_json::to_string_pretty(&self.json)? + "\n")
+            .with_context(|| format!("writing {}", path.display()))?;
+        let path = out.join("timeseries.csv");
+        let file =
+            std::fs::File::create(&path).with_context(|| format!("creating {}", path.display()))?;
+        let mut w = std::io::BufWriter::new(file);
+        write!(w, "time_s")?;
+        for i in 1..=6 {
+            write!(w, ",leg{i}_desired_m,leg{i}_length_m,leg{i}_force_n")?;
+        }
+        writeln!(w, ",x_m,y_m,z_m")?;
+        for t in truth.iter().step_by(10) {
+            let r = scenario.trajectory.reference(&scenario.geometry, t.time);
+            write!(w, "{:.4}", t.time)?;
+            let q: Vector6<f64> = t.legs.length;
+            for i in 0..6 {
+                write!(w, ",{:.9},{:.9},{:.3}", r.leg[0][i], q[i], t.leg_forces[i])?;
+            }
+            writeln!(
+                w,
+                ",{:.9},{:.9},{:.9}",
+                t.pose.position.x, t.pose.position.y, t.pose.position.z
+            )?;
+        }
+        w.flush()
+            .with_context(|| format!("writing {}", path.display()))?;
+        Ok(())
+    }
+}

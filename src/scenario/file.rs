@@ -1,0 +1,177 @@
+//! The scenario file as written: TOML in user units (suffixes in the keys:
+//! `_s`, `_ms`, `_mm`, `_deg`, `_hz`, `_kg`, `_v`), every table closed to
+//! unknown keys.
+
+use serde::Deserialize;
+
+/// A whole scenario file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Name, duration, seed.
+    pub scenario: ScenarioSection,
+    /// The plant.
+    pub plant: PlantSection,
+    /// The payload on the platform.
+    #[serde(default)]
+    pub payload: Option<PayloadSection>,
+    /// The reference motion.
+    pub trajectory: TrajectorySection,
+    /// The controller.
+    pub controller: ControllerSection,
+    /// Sensor settings.
+    #[serde(default)]
+    pub sensors: Option<SensorSection>,
+    /// Faults injected during the run.
+    #[serde(default)]
+    pub faults: Vec<FaultSection>,
+    /// Pass criteria.
+    #[serde(default)]
+    pub criteria: Option<CriteriaSection>,
+}
+
+/// `[scenario]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSection {
+    /// Name used in outputs.
+    pub name: String,
+    /// Length of the run [s].
+    pub duration_s: f64,
+    /// Seed of every random generator.
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// `[plant]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantSection {
+    /// `"rapier"` or `"analytic"`.
+    pub mechanics: String,
+    /// `"paper"` (eq. 1b).
+    #[serde(default = "default_actuator")]
+    pub actuator: String,
+    /// URDF path, relative to the scenario file; the reference rig if absent.
+    #[serde(default)]
+    pub model: Option<String>,
+    /// Control period [ms]. Default 1.
+    #[serde(default = "default_period")]
+    pub period_ms: f64,
+}
+
+fn default_actuator() -> String {
+    "paper".into()
+}
+
+fn default_period() -> f64 {
+    1.0
+}
+
+/// `[payload]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PayloadSection {
+    /// True payload mass [kg] (the model's payload scaled to it).
+    pub mass_kg: f64,
+    /// Whether the controller's nominal model includes the payload.
+    #[serde(default)]
+    pub known_to_controller: bool,
+}
+
+/// `[trajectory]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrajectorySection {
+    /// `"table2-circle"` or `"axis-sine"`.
+    pub kind: String,
+    /// Circle radius [mm] (table2-circle). Default 100.
+    #[serde(default)]
+    pub radius_mm: Option<f64>,
+    /// Circle angular frequency [rad/s] (table2-circle). Default 0.5.
+    #[serde(default)]
+    pub frequency_rad_s: Option<f64>,
+    /// Heave rise [mm] (table2-circle). Default 100.
+    #[serde(default)]
+    pub heave_mm: Option<f64>,
+    /// Heave at start and end from neutral [mm] (table2-circle). Default −50.
+    #[serde(default)]
+    pub heave_base_mm: Option<f64>,
+    /// Axis (axis-sine): surge, sway, heave, roll, pitch or yaw.
+    #[serde(default)]
+    pub axis: Option<String>,
+    /// Amplitude [mm] for translations (axis-sine).
+    #[serde(default)]
+    pub amplitude_mm: Option<f64>,
+    /// Amplitude [deg] for rotations (axis-sine).
+    #[serde(default)]
+    pub amplitude_deg: Option<f64>,
+    /// Frequency [Hz] (axis-sine).
+    #[serde(default)]
+    pub frequency_hz: Option<f64>,
+    /// Blend-in time from rest [s]. Default 5.
+    #[serde(default)]
+    pub blend_s: Option<f64>,
+}
+
+/// `[controller]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSection {
+    /// `"pid"` or `"computed-torque"`.
+    pub kind: String,
+    /// Amplifier gain the controller assumes [N/V]. Default 1000.
+    #[serde(default)]
+    pub newtons_per_volt: Option<f64>,
+}
+
+/// `[sensors]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorSection {
+    /// Voltage noise, one standard deviation [V]. Default 0.005.
+    #[serde(default)]
+    pub noise_v: Option<f64>,
+    /// Delay [samples]. Default 0.
+    #[serde(default)]
+    pub delay_samples: Option<usize>,
+    /// Probability of a lost sample. Default 0.
+    #[serde(default)]
+    pub dropout_probability: Option<f64>,
+}
+
+/// `[[faults]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FaultSection {
+    /// When [s].
+    pub at_s: f64,
+    /// `"sensor-freeze"` or `"sensor-offset"`.
+    pub kind: String,
+    /// Leg number 1…6.
+    pub leg: usize,
+    /// Offset [mm] (sensor-offset).
+    #[serde(default)]
+    pub offset_mm: Option<f64>,
+}
+
+/// `[criteria]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CriteriaSection {
+    /// Largest RMS leg error over the evaluation window [mm].
+    #[serde(default)]
+    pub rms_leg_error_mm: Option<f64>,
+    /// Largest leg error over the evaluation window [mm].
+    #[serde(default)]
+    pub max_leg_error_mm: Option<f64>,
+    /// Start of the evaluation window [s]. Default 0.
+    #[serde(default)]
+    pub window_start_s: Option<f64>,
+    /// Whether any supervisor fault fails the run. Default true.
+    #[serde(default)]
+    pub no_supervisor_fault: Option<bool>,
+    /// Whether a supervisor fault is expected (fault scenarios). Default false.
+    #[serde(default)]
+    pub expect_supervisor_fault: Option<bool>,
+}

@@ -1,0 +1,410 @@
+//! Scenarios: the TOML file in user units ([`file`]), checked and converted
+//! into an SI [`Scenario`] before anything runs.
+
+pub mod file;
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, anyhow, bail};
+use nalgebra::Vector6;
+use stewart_control::jet::Jet;
+use stewart_control::trajectory::Trajectory;
+use stewart_model::geometry::Geometry;
+use stewart_model::workspace::check_reachable;
+
+use crate::model::ModelArg;
+
+/// Largest linear acceleration of Table 1 [m/s²] (±1 g).
+pub const MAX_ACCELERATION: f64 = 9.80665;
+/// Largest angular acceleration of Table 1 [rad/s²] (±60 °/s²).
+pub const MAX_ANGULAR_ACCELERATION: f64 = 60.0 * std::f64::consts::PI / 180.0;
+
+/// Which mechanics simulates the rig.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MechanicsKind {
+    /// The Rapier multibody.
+    Rapier,
+    /// The analytic leg-space model.
+    Analytic,
+}
+
+/// Which controller runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// Per-leg PID with gravity feedforward.
+    Pid,
+    /// Computed torque with nominal parameters.
+    ComputedTorque,
+}
+
+/// A fault at a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimedFault {
+    /// When [s].
+    pub at: f64,
+    /// What.
+    pub fault: stewart_sim::sensor::SensorFault,
+}
+
+/// Pass criteria, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Criteria {
+    /// Largest RMS leg error over the window [m].
+    pub rms_leg_error: Option<f64>,
+    /// Largest leg error over the window [m].
+    pub max_leg_error: Option<f64>,
+    /// Window start [s].
+    pub window_start: f64,
+    /// A supervisor fault fails the run.
+    pub no_supervisor_fault: bool,
+    /// A supervisor fault is expected.
+    pub expect_supervisor_fault: bool,
+}
+
+/// A checked scenario in SI units.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// The file it came from.
+    pub path: PathBuf,
+    /// Its name.
+    pub name: String,
+    /// Length [s].
+    pub duration: f64,
+    /// Seed.
+    pub seed: u64,
+    /// The rig, its payload set to the true one.
+    pub geometry: Geometry,
+    /// Mechanics.
+    pub mechanics: MechanicsKind,
+    /// Control period [s].
+    pub period: f64,
+    /// Whether the controller knows the payload.
+    pub payload_known: bool,
+    /// The reference.
+    pub trajectory: Trajectory,
+    /// The controller.
+    pub controller: ControllerKind,
+    /// Amplifier gain [N/V].
+    pub newtons_per_volt: f64,
+    /// Sensor noise [V], delay [samples], dropout probability.
+    pub sensor_noise: f64,
+    /// Sensor delay [samples].
+    pub sensor_delay: usize,
+    /// Dropout probability.
+    pub dropout: f64,
+    /// Faults.
+    pub faults: Vec<TimedFault>,
+    /// Criteria.
+    pub criteria: Criteria,
+}
+
+/// An error about field `field` with value `value` of the file at `path`.
+fn bad(path: &Path, field: &str, value: impl std::fmt::Display, why: &str) -> anyhow::Error {
+    anyhow!("{}: field `{field}` = {value}: {why}", path.display())
+}
+
+fn positive(path: &Path, field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(bad(path, field, v, "must be a finite positive number"))
+    }
+}
+
+impl Scenario {
+    /// Reads, checks and converts the scenario at `path`.
+    ///
+    /// # Errors
+    /// A message naming the file, the field and the value: unreadable file,
+    /// TOML syntax, unknown or missing keys, values out of range, a trajectory
+    /// leaving the workspace or Table 1's acceleration envelope.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let raw: file::ScenarioFile =
+            toml::from_str(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let p = path;
+        let s = &raw.scenario;
+        let duration = positive(p, "scenario.duration_s", s.duration_s)?;
+        let mechanics = match raw.plant.mechanics.as_str() {
+            "rapier" => MechanicsKind::Rapier,
+            "analytic" => MechanicsKind::Analytic,
+            other => {
+                return Err(bad(
+                    p,
+                    "plant.mechanics",
+                    format!("{other:?}"),
+                    "expected \"rapier\" or \"analytic\"",
+                ));
+            }
+        };
+        if raw.plant.actuator != "paper" {
+            return Err(bad(
+                p,
+                "plant.actuator",
+                format!("{:?}", raw.plant.actuator),
+                "expected \"paper\" (the hydraulic actuator is issue 5)",
+            ));
+        }
+        let period = positive(p, "plant.period_ms", raw.plant.period_ms)? * 1e-3;
+        if period > 0.01 {
+            return Err(bad(
+                p,
+                "plant.period_ms",
+                raw.plant.period_ms,
+                "must be at most 10 ms",
+            ));
+        }
+        let model = ModelArg {
+            model: raw
+                .plant
+                .model
+                .as_ref()
+                .map(|m| path.parent().unwrap_or(Path::new(".")).join(m)),
+        };
+        let mut geometry = model.load()?;
+        let mut payload_known = true;
+        if let Some(payload) = &raw.payload {
+            let mass = payload.mass_kg;
+            if !(mass.is_finite() && (0.0..=2000.0).contains(&mass)) {
+                return Err(bad(p, "payload.mass_kg", mass, "must be within 0…2000 kg"));
+            }
+            let scale = if geometry.payload.mass > 0.0 {
+                mass / geometry.payload.mass
+            } else {
+                0.0
+            };
+            geometry.payload.mass = mass;
+            geometry.payload.inertia_at_com *= scale;
+            payload_known = payload.known_to_controller;
+        }
+        let trajectory = trajectory(p, &raw.trajectory, duration)?;
+        let controller = match raw.controller.kind.as_str() {
+            "pid" => ControllerKind::Pid,
+            "computed-torque" => ControllerKind::ComputedTorque,
+            other => {
+                return Err(bad(
+                    p,
+                    "controller.kind",
+                    format!("{other:?}"),
+                    "expected \"pid\" or \"computed-torque\"",
+                ));
+            }
+        };
+        let newtons_per_volt = positive(
+            p,
+            "controller.newtons_per_volt",
+            raw.controller.newtons_per_volt.unwrap_or(1000.0),
+        )?;
+        let sensors = raw.sensors.as_ref();
+        let sensor_noise = sensors.and_then(|s| s.noise_v).unwrap_or(0.005);
+        if !(sensor_noise.is_finite() && (0.0..=1.0).contains(&sensor_noise)) {
+            return Err(bad(
+                p,
+                "sensors.noise_v",
+                sensor_noise,
+                "must be within 0…1 V",
+            ));
+        }
+        let dropout = sensors.and_then(|s| s.dropout_probability).unwrap_or(0.0);
+        if !(0.0..=1.0).contains(&dropout) {
+            return Err(bad(
+                p,
+                "sensors.dropout_probability",
+                dropout,
+                "must be within 0…1",
+            ));
+        }
+        let sensor_delay = sensors.and_then(|s| s.delay_samples).unwrap_or(0);
+        let mut faults = Vec::new();
+        for (i, f) in raw.faults.iter().enumerate() {
+            let field = |name: &str| format!("faults[{i}].{name}");
+            if !(f.at_s.is_finite() && (0.0..duration).contains(&f.at_s)) {
+                return Err(bad(p, &field("at_s"), f.at_s, "must lie within the run"));
+            }
+            if !(1..=6).contains(&f.leg) {
+                return Err(bad(p, &field("leg"), f.leg, "must be 1…6"));
+            }
+            let leg = f.leg - 1;
+            let fault = match f.kind.as_str() {
+                "sensor-freeze" => stewart_sim::sensor::SensorFault::Freeze { leg },
+                "sensor-offset" => {
+                    let mm = f.offset_mm.ok_or_else(|| {
+                        bad(
+                            p,
+                            &field("offset_mm"),
+                            "missing",
+                            "sensor-offset needs offset_mm",
+                        )
+                    })?;
+                    stewart_sim::sensor::SensorFault::Offset {
+                        leg,
+                        offset: mm * 1e-3,
+                    }
+                }
+                other => {
+                    return Err(bad(
+                        p,
+                        &field("kind"),
+                        format!("{other:?}"),
+                        "expected \"sensor-freeze\" or \"sensor-offset\"",
+                    ));
+                }
+            };
+            faults.push(TimedFault { at: f.at_s, fault });
+        }
+        let c = raw.criteria.as_ref();
+        let mm = |v: Option<f64>, field: &str| -> Result<Option<f64>> {
+            v.map(|x| positive(p, field, x).map(|x| x * 1e-3))
+                .transpose()
+        };
+        let criteria = Criteria {
+            rms_leg_error: mm(
+                c.and_then(|c| c.rms_leg_error_mm),
+                "criteria.rms_leg_error_mm",
+            )?,
+            max_leg_error: mm(
+                c.and_then(|c| c.max_leg_error_mm),
+                "criteria.max_leg_error_mm",
+            )?,
+            window_start: c.and_then(|c| c.window_start_s).unwrap_or(0.0),
+            no_supervisor_fault: c.and_then(|c| c.no_supervisor_fault).unwrap_or(true),
+            expect_supervisor_fault: c.and_then(|c| c.expect_supervisor_fault).unwrap_or(false),
+        };
+        if !(0.0..duration).contains(&criteria.window_start) {
+            return Err(bad(
+                p,
+                "criteria.window_start_s",
+                criteria.window_start,
+                "must lie within the run",
+            ));
+        }
+        check_envelope(p, &geometry, &trajectory, duration)?;
+        Ok(Self {
+            path: path.to_owned(),
+            name: s.name.clone(),
+            duration,
+            seed: s.seed,
+            geometry,
+            mechanics,
+            period,
+            payload_known,
+            trajectory,
+            controller,
+            newtons_per_volt,
+            sensor_noise,
+            sensor_delay,
+            dropout,
+            faults,
+            criteria,
+        })
+    }
+}
+
+fn trajectory(p: &Path, t: &file::TrajectorySection, duration: f64) -> Result<Trajectory> {
+    let blend = t.blend_s.unwrap_or(5.0);
+    if !(blend.is_finite() && blend >= 0.0) {
+        return Err(bad(p, "trajectory.blend_s", blend, "must be ≥ 0"));
+    }
+    match t.kind.as_str() {
+        "table2-circle" => Ok(Trajectory::Table2Circle {
+            radius: t.radius_mm.unwrap_or(100.0) * 1e-3,
+            frequency: t.frequency_rad_s.unwrap_or(0.5),
+            heave: t.heave_mm.unwrap_or(100.0) * 1e-3,
+            heave_base: t.heave_base_mm.unwrap_or(-50.0) * 1e-3,
+            duration,
+            blend,
+        }),
+        "axis-sine" => {
+            let name = t
+                .axis
+                .as_deref()
+                .ok_or_else(|| bad(p, "trajectory.axis", "missing", "axis-sine needs an axis"))?;
+            let axis = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+                .iter()
+                .position(|a| *a == name)
+                .ok_or_else(|| {
+                    bad(
+                        p,
+                        "trajectory.axis",
+                        format!("{name:?}"),
+                        "expected surge, sway, heave, roll, pitch or yaw",
+                    )
+                })?;
+            let amplitude = if axis < 3 {
+                t.amplitude_mm.ok_or_else(|| {
+                    bad(
+                        p,
+                        "trajectory.amplitude_mm",
+                        "missing",
+                        "a translation needs amplitude_mm",
+                    )
+                })? * 1e-3
+            } else {
+                t.amplitude_deg
+                    .ok_or_else(|| {
+                        bad(
+                            p,
+                            "trajectory.amplitude_deg",
+                            "missing",
+                            "a rotation needs amplitude_deg",
+                        )
+                    })?
+                    .to_radians()
+            };
+            let frequency = positive(p, "trajectory.frequency_hz", t.frequency_hz.unwrap_or(0.0))?;
+            Ok(Trajectory::AxisSine {
+                axis,
+                amplitude,
+                frequency,
+                blend,
+            })
+        }
+        other => Err(bad(
+            p,
+            "trajectory.kind",
+            format!("{other:?}"),
+            "expected \"table2-circle\" or \"axis-sine\"",
+        )),
+    }
+}
+
+/// Samples the trajectory every 10 ms: every pose reachable, accelerations
+/// within Table 1's envelope.
+fn check_envelope(
+    p: &Path,
+    geometry: &Geometry,
+    trajectory: &Trajectory,
+    duration: f64,
+) -> Result<()> {
+    let steps = (duration / 0.01).ceil() as usize;
+    for k in 0..=steps {
+        let t = (k as f64 * 0.01).min(duration);
+        let pose = trajectory.pose(geometry, t);
+        if let Err(e) = check_reachable(geometry, &pose) {
+            bail!(
+                "{}: field `trajectory` leaves the workspace at t = {t:.2} s: {e}",
+                p.display()
+            );
+        }
+        let o = trajectory.offset(Jet::time(t));
+        let accel = Vector6::from_fn(|i, _| o[i].derivative(2));
+        let linear = accel.fixed_rows::<3>(0).norm();
+        if linear > MAX_ACCELERATION {
+            bail!(
+                "{}: field `trajectory` accelerates at {linear:.2} m/s² at t = {t:.2} s, beyond Table 1's ±1 g",
+                p.display()
+            );
+        }
+        // The Euler angles' second derivatives: the angular acceleration
+        // exactly for the single-axis rotations the trajectory kinds have.
+        let angular = accel.fixed_rows::<3>(3).norm();
+        if angular > MAX_ANGULAR_ACCELERATION {
+            bail!(
+                "{}: field `trajectory` turns at {:.1} °/s² at t = {t:.2} s, beyond Table 1's ±60 °/s²",
+                p.display(),
+                angular.to_degrees()
+            );
+        }
+    }
+    Ok(())
+}
