@@ -8,9 +8,11 @@ use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use nalgebra::Vector6;
+use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
 use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
 use stewart_control::pid::{LegPid, PidGains};
-use stewart_model::dynamics::RigidBodyModel;
+use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
 use stewart_model::inertia::MassProperties;
 use stewart_rig::prelude::*;
 use stewart_sim::actuator::PaperActuatorParameters;
@@ -117,6 +119,27 @@ fn run_on<M: Mechanics>(
             ComputedTorqueGains::default(),
             scenario.newtons_per_volt,
         )),
+        ControllerKind::AdaptiveBackstepping => {
+            let actuator = PaperActuatorParameters::default();
+            let k0 = Vector6::repeat(actuator.stiffness * scenario.stiffness_estimate_factor);
+            let initial = Estimates {
+                rigid_body: nominal.parameters().theta,
+                stiffness: k0,
+                stiffness_control: k0,
+                actuator_inertia: Vector6::repeat(actuator.inertia),
+                actuator_damping: Vector6::repeat(actuator.damping),
+            };
+            // Adaptation rates scale with the rig's rated parameters (its model
+            // file's own payload), not with the scenario's true one.
+            let rated = InertialParameters::from_geometry(&scenario.rated_geometry).theta;
+            Box::new(AdaptiveBackstepping::new(
+                g.clone(),
+                AdaptiveGains::default(),
+                initial,
+                &rated,
+                scenario.newtons_per_volt,
+            ))
+        }
     };
     let total = (scenario.duration / scenario.period).round() as u64;
     let bar = if quiet {

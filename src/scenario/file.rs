@@ -118,11 +118,15 @@ pub struct TrajectorySection {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerSection {
-    /// `"pid"` or `"computed-torque"`.
+    /// `"pid"`, `"computed-torque"` or `"adaptive-backstepping"`.
     pub kind: String,
     /// Amplifier gain the controller assumes [N/V]. Default 1000.
     #[serde(default)]
     pub newtons_per_volt: Option<f64>,
+    /// The adaptive controller's initial leg stiffness estimates as a
+    /// fraction of the true stiffness. Default 1.
+    #[serde(default)]
+    pub stiffness_estimate_factor: Option<f64>,
 }
 
 /// `[sensors]`.

@@ -35,6 +35,8 @@ pub enum ControllerKind {
     Pid,
     /// Computed torque with nominal parameters.
     ComputedTorque,
+    /// The paper's adaptive backstepping controller.
+    AdaptiveBackstepping,
 }
 
 /// A fault at a time.
@@ -74,6 +76,8 @@ pub struct Scenario {
     pub seed: u64,
     /// The rig, its payload set to the true one.
     pub geometry: Geometry,
+    /// The rig as its model file has it (rated payload).
+    pub rated_geometry: Geometry,
     /// Mechanics.
     pub mechanics: MechanicsKind,
     /// Control period [s].
@@ -86,6 +90,8 @@ pub struct Scenario {
     pub controller: ControllerKind,
     /// Amplifier gain [N/V].
     pub newtons_per_volt: f64,
+    /// Initial stiffness estimates over the true stiffness.
+    pub stiffness_estimate_factor: f64,
     /// Sensor noise [V], delay [samples], dropout probability.
     pub sensor_noise: f64,
     /// Sensor delay [samples].
@@ -162,6 +168,7 @@ impl Scenario {
                 .map(|m| path.parent().unwrap_or(Path::new(".")).join(m)),
         };
         let mut geometry = model.load()?;
+        let rated_geometry = geometry.clone();
         let mut payload_known = true;
         if let Some(payload) = &raw.payload {
             let mass = payload.mass_kg;
@@ -181,12 +188,13 @@ impl Scenario {
         let controller = match raw.controller.kind.as_str() {
             "pid" => ControllerKind::Pid,
             "computed-torque" => ControllerKind::ComputedTorque,
+            "adaptive-backstepping" => ControllerKind::AdaptiveBackstepping,
             other => {
                 return Err(bad(
                     p,
                     "controller.kind",
                     format!("{other:?}"),
-                    "expected \"pid\" or \"computed-torque\"",
+                    "expected \"pid\", \"computed-torque\" or \"adaptive-backstepping\"",
                 ));
             }
         };
@@ -195,6 +203,17 @@ impl Scenario {
             "controller.newtons_per_volt",
             raw.controller.newtons_per_volt.unwrap_or(1000.0),
         )?;
+        let stiffness_estimate_factor = raw.controller.stiffness_estimate_factor.unwrap_or(1.0);
+        if !(stiffness_estimate_factor.is_finite()
+            && (0.4..=2.0).contains(&stiffness_estimate_factor))
+        {
+            return Err(bad(
+                p,
+                "controller.stiffness_estimate_factor",
+                stiffness_estimate_factor,
+                "must be within 0.4…2 (above the estimates' lower bound)",
+            ));
+        }
         let sensors = raw.sensors.as_ref();
         let sensor_noise = sensors.and_then(|s| s.noise_v).unwrap_or(0.005);
         if !(sensor_noise.is_finite() && (0.0..=1.0).contains(&sensor_noise)) {
@@ -285,12 +304,14 @@ impl Scenario {
             duration,
             seed: s.seed,
             geometry,
+            rated_geometry,
             mechanics,
             period,
             payload_known,
             trajectory,
             controller,
             newtons_per_volt,
+            stiffness_estimate_factor,
             sensor_noise,
             sensor_delay,
             dropout,

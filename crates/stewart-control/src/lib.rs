@@ -7,6 +7,7 @@
 //! - [`computed_torque`]: computed torque with nominal parameters.
 #![warn(missing_docs)]
 
+pub mod adaptive;
 pub mod computed_torque;
 pub mod estimator;
 pub mod jet;

@@ -13,6 +13,12 @@ pub struct SensorSample {
     pub leg_rate: Vector6<f64>,
     /// True where the channel's sample was lost and the previous one repeated.
     pub dropped: [bool; 6],
+    /// Leg deflections `z1 = qm − q` [m] (the paper's eq. 1) where the rig
+    /// measures them: a deflection transducer across the compliance on the
+    /// paper-model rig; `None` on rigs without.
+    pub deflection: Option<Vector6<f64>>,
+    /// Deflection rates `ż1` [m/s], with `deflection`.
+    pub deflection_rate: Option<Vector6<f64>>,
 }
 
 /// The six valve commands, in the units the D/A drives: volts, ±10 V full

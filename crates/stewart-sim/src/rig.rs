@@ -125,13 +125,16 @@ impl<M: Mechanics> Rig for SimRig<M> {
             "read",
             &[Lifecycle::Inactive, Lifecycle::Active, Lifecycle::Parking],
         )?;
-        let time = self.plant.truth().time;
+        let truth = self.plant.truth();
         let s = self.plant.sample();
         Ok(SensorSample {
-            time,
+            time: truth.time,
             leg_length: s.length,
             leg_rate: s.rate,
             dropped: s.dropped,
+            // The paper-model rig's deflection transducers, read exactly.
+            deflection: Some(truth.actuator_position - truth.legs.length),
+            deflection_rate: Some(truth.actuator_velocity - truth.legs.rate),
         })
     }
 

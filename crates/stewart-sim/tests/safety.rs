@@ -525,6 +525,8 @@ impl Rig for Recording {
             leg_length: Vector6::repeat(0.6),
             leg_rate: Vector6::zeros(),
             dropped: [false; 6],
+            deflection: None,
+            deflection_rate: None,
         })
     }
     fn write(&mut self, c: &ValveCommand) -> Result<(), RigError> {

@@ -18,7 +18,10 @@ pub struct ForwardKinematics {
     /// needs four to six.
     pub max_iterations: usize,
     /// Largest accepted condition number of the scaled Jacobian (see
-    /// [`condition_number`]). Default 1e6.
+    /// [`condition_number`]). Default 1e6. Infinite skips the SVD that
+    /// computes it (about 2 µs): a tracking loop warm-started each period may
+    /// rely on the Newton step's LU failing at a singular pose instead; the
+    /// solution's `condition` is then NaN.
     pub max_condition: f64,
 }
 
@@ -104,8 +107,14 @@ impl ForwardKinematics {
         residual: f64,
         scale: f64,
     ) -> Result<ForwardSolution, KinematicsError> {
-        let condition = condition_number(&leg_jacobian(geometry, &pose), scale);
-        if condition.is_nan() || condition > self.max_condition {
+        let condition = if self.max_condition.is_infinite() {
+            f64::NAN
+        } else {
+            condition_number(&leg_jacobian(geometry, &pose), scale)
+        };
+        if !self.max_condition.is_infinite()
+            && (condition.is_nan() || condition > self.max_condition)
+        {
             return Err(KinematicsError::Singular {
                 condition,
                 limit: self.max_condition,

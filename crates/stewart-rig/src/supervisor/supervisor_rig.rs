@@ -271,6 +271,8 @@ mod tests {
             leg_length: Vector6::repeat(0.625),
             leg_rate: Vector6::zeros(),
             dropped: [false; 6],
+            deflection: None,
+            deflection_rate: None,
         };
         let mut s = Supervisor::new(DummyRig::new(info, sample), SafetyConfig::default());
         s.configure().unwrap();

@@ -1,0 +1,328 @@
+//! The controller: state, one update, the estimates' integration.
+
+use nalgebra::{DVector, Matrix6, SMatrix, Vector6};
+use num_dual::Dual2_64;
+use stewart_model::dynamics::{InertialParameters, PARAMETER_COUNT, RigidBodyModel, Theta, lift};
+use stewart_model::geometry::Geometry;
+use stewart_model::kinematics::{ForwardKinematics, leg_jacobian};
+use stewart_model::pose::{Pose, Twist};
+use stewart_rig::controller::{Controller, Reference, Signals};
+use stewart_rig::sample::{SensorSample, ValveCommand};
+
+use super::gains::AdaptiveGains;
+use super::lift::{jet6, lift2, twist2};
+use crate::estimator::PoseEstimator;
+use crate::projection::SmoothProjection;
+
+type Regressor = SMatrix<f64, 6, PARAMETER_COUNT>;
+
+/// The controller's parameter estimates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Estimates {
+    /// Rigid-body parameters `θ̂_r` (see [`InertialParameters`]).
+    pub rigid_body: Theta,
+    /// Leg stiffnesses `k̂` of stages 1–2 [N/m].
+    pub stiffness: Vector6<f64>,
+    /// Leg stiffnesses `k̂₂` of the control law [N/m].
+    pub stiffness_control: Vector6<f64>,
+    /// Actuator inertias `Ĵm` [kg].
+    pub actuator_inertia: Vector6<f64>,
+    /// Actuator dampings `B̂m` [N·s/m].
+    pub actuator_damping: Vector6<f64>,
+}
+
+/// The adaptive backstepping controller (see [the module](super)).
+pub struct AdaptiveBackstepping {
+    gains: AdaptiveGains,
+    model: RigidBodyModel,
+    initial: Estimates,
+    estimates: Estimates,
+    scale: Theta,
+    projection: SmoothProjection,
+    inertia_projection: SmoothProjection,
+    estimator: PoseEstimator,
+    desired_pose: Pose,
+    fk: ForwardKinematics,
+    newtons_per_volt: f64,
+    last_time: Option<f64>,
+    last: Option<LastUpdate>,
+}
+
+/// What the last update saw, for [`Controller::signals`].
+#[derive(Debug, Clone, Copy)]
+struct LastUpdate {
+    pose: Pose,
+    twist: Twist,
+    s: Vector6<f64>,
+    e: Vector6<f64>,
+    z1_err: Vector6<f64>,
+    z2_err: Vector6<f64>,
+}
+
+fn scalar(p: &SmoothProjection, estimate: f64, update: f64) -> f64 {
+    p.project(
+        &DVector::from_element(1, estimate),
+        &DVector::from_element(1, update),
+    )[0]
+}
+
+/// `d/dt Proj(k̂, ψ)` for a scalar estimate, given `k̂̇` and `ψ̇` (the
+/// projection's active branch is smooth, so this is exact inside it).
+fn scalar_rate(
+    p: &SmoothProjection,
+    estimate: f64,
+    estimate_rate: f64,
+    update: f64,
+    update_rate: f64,
+) -> f64 {
+    let x = DVector::from_element(1, estimate);
+    let ell = p.ell(&x);
+    let grad = p.gradient(&x)[0];
+    if ell <= 0.0 || grad * update <= 0.0 {
+        update_rate
+    } else {
+        (1.0 - ell.min(1.0)) * update_rate - grad * estimate_rate * update
+    }
+}
+
+impl AdaptiveBackstepping {
+    /// A controller for `geometry` whose estimates start at `initial`;
+    /// `rated` (e.g. θ with the rated payload) scales the rigid-body
+    /// adaptation per parameter.
+    ///
+    /// # Panics
+    /// When the gains' projection bounds are inconsistent (lower bound ≤ 0).
+    pub fn new(
+        geometry: Geometry,
+        gains: AdaptiveGains,
+        initial: Estimates,
+        rated: &Theta,
+        newtons_per_volt: f64,
+    ) -> Self {
+        let scale = Theta::from_fn(|i, _| rated[i].abs().max(initial.rigid_body[i].abs()).max(1.0));
+        // Π_ℓ's outer edge θ̲ − δ is the floor no estimate crosses (M2), so
+        // the layer δ (a fifth of the floor) sits above the stated bound.
+        let layered = |floor: f64| {
+            SmoothProjection::scalar(1.2 * floor, 0.2 * floor, gains.projection_exponent)
+        };
+        let projection = layered(gains.stiffness_lower_bound).expect("stiffness bound > 0");
+        let inertia_projection = layered(gains.inertia_lower_bound).expect("inertia bound > 0");
+        let desired_pose = geometry.neutral_pose;
+        Self {
+            gains,
+            model: RigidBodyModel::with_parameters(
+                geometry.clone(),
+                InertialParameters {
+                    theta: initial.rigid_body,
+                },
+            ),
+            estimates: initial.clone(),
+            initial,
+            scale,
+            projection,
+            inertia_projection,
+            estimator: PoseEstimator::new(geometry),
+            desired_pose,
+            fk: ForwardKinematics {
+                max_condition: f64::INFINITY,
+                ..Default::default()
+            },
+            newtons_per_volt,
+            last_time: None,
+            last: None,
+        }
+    }
+
+    /// The current estimates.
+    pub fn estimates(&self) -> &Estimates {
+        &self.estimates
+    }
+
+    /// The desired regressor `Y_d` and its first two time derivatives, from
+    /// the reference's four derivatives.
+    fn desired_regressor(&mut self, r: &Reference) -> (Regressor, Regressor, Regressor) {
+        if let Ok(sol) = self
+            .fk
+            .solve(self.model.geometry(), &r.leg[0], &self.desired_pose)
+        {
+            self.desired_pose = sol.pose;
+        }
+        let pose = self.desired_pose;
+        let g = self.model.geometry();
+        let j = leg_jacobian(g, &pose);
+        let a = j.try_inverse().unwrap_or_else(Matrix6::zeros);
+        let w = a * r.leg[1];
+        let tw = Twist::from_vector(&w);
+        let j_dot = leg_jacobian(g, &lift(&pose, &tw)).map(|d| d.eps);
+        let w_dot = a * (r.leg[2] - j_dot * w);
+        let jj = leg_jacobian(g, &lift2(&pose, &w, &w_dot));
+        let (j1, j2) = (jj.map(|d| d.v1), jj.map(|d| d.v2));
+        let w_ddot = a * (r.leg[3] - j1 * w_dot * 2.0 - j2 * w);
+        let y = self
+            .model
+            .regressor::<Dual2_64>(
+                &lift2(&pose, &w, &w_dot),
+                &twist2(&w, &w_dot, &w_ddot),
+                &jet6(&r.leg[1], &r.leg[2], &r.leg[3]),
+                &jet6(&r.leg[2], &r.leg[3], &r.leg[4]),
+            )
+            .expect("desired pose is regular");
+        (y.map(|d| d.re), y.map(|d| d.v1), y.map(|d| d.v2))
+    }
+}
+
+impl Controller for AdaptiveBackstepping {
+    fn update(&mut self, sample: &SensorSample, r: &Reference) -> ValveCommand {
+        let gains = self.gains;
+        let (Some(z1), Some(z1_dot)) = (sample.deflection, sample.deflection_rate) else {
+            // Without z1 the design has nothing to stand on: a NaN makes the
+            // supervisor park.
+            return ValveCommand {
+                volts: Vector6::repeat(f64::NAN),
+            };
+        };
+        let dt = self.last_time.map_or(0.0, |t| (sample.time - t).max(0.0));
+        self.last_time = Some(sample.time);
+        let (q, q_dot) = (sample.leg_length, sample.leg_rate);
+        // q̇m, for the damping term of (1b), from the measured ż1 and q̇.
+        let qm_dot = z1_dot + q_dot;
+        let (y_d, y_d1, y_d2) = self.desired_regressor(r);
+        let (pose, twist) = self.estimator.update(&q, &q_dot);
+        let est = self.estimates.clone();
+        let k = est.stiffness;
+        // The unmeasured link acceleration: q̇_r = q̈_d − Λė, exact on the
+        // manifold s = 0 (deviation D2), and its rate q⃛_d + Λ²ė.
+        let lambda = gains.lambda;
+        let q_ddot = r.leg[2] - (q_dot - r.leg[1]) * lambda;
+        let q_dddot = r.leg[3] + (q_dot - r.leg[1]) * (lambda * lambda);
+
+        // Stage 1: errors, virtual control (3) and the update laws (6a), (6b).
+        let e = q - r.leg[0];
+        let e1 = q_dot - r.leg[1];
+        let e2 = q_ddot - r.leg[2];
+        let s = e1 + e * lambda;
+        let s1 = e2 + e1 * lambda;
+        let damping = gains.k_s + gains.k_sp * e.norm_squared();
+        let u1 = y_d * est.rigid_body - s * damping - e * gains.k_p;
+        let z1d = u1.component_div(&k);
+        let gamma_r = self.scale.map(|v| v * v * gains.gamma_r);
+        let theta_dot = -(y_d.transpose() * s).component_mul(&gamma_r);
+        let psi = z1.component_mul(&s) * gains.gamma_k;
+        let k_dot = Vector6::from_fn(|i, _| scalar(&self.projection, k[i], psi[i]));
+
+        let e3 = q_dddot - r.leg[3];
+        let s2 = e3 + e2 * lambda;
+        let theta_ddot = -(y_d1.transpose() * s + y_d.transpose() * s1).component_mul(&gamma_r);
+        let psi_dot = (z1_dot.component_mul(&s) + z1.component_mul(&s1)) * gains.gamma_k;
+        let k_ddot = Vector6::from_fn(|i, _| {
+            scalar_rate(&self.projection, k[i], k_dot[i], psi[i], psi_dot[i])
+        });
+
+        // Exact ż1d and z̈1d (elementwise: K̂ is diagonal).
+        let ee1 = e.dot(&e1);
+        let u1_dot = y_d1 * est.rigid_body + y_d * theta_dot
+            - s * (2.0 * gains.k_sp * ee1)
+            - s1 * damping
+            - e1 * gains.k_p;
+        let u1_ddot = y_d2 * est.rigid_body + y_d1 * theta_dot * 2.0 + y_d * theta_ddot
+            - s * (2.0 * gains.k_sp * (e1.dot(&e1) + e.dot(&e2)))
+            - s1 * (4.0 * gains.k_sp * ee1)
+            - s2 * damping
+            - e2 * gains.k_p;
+        let z1d_dot = Vector6::from_fn(|i, _| u1_dot[i] / k[i] - u1[i] * k_dot[i] / (k[i] * k[i]));
+        let z1d_ddot = Vector6::from_fn(|i, _| {
+            let ki = k[i];
+            u1_ddot[i] / ki - 2.0 * u1_dot[i] * k_dot[i] / (ki * ki) - u1[i] * k_ddot[i] / (ki * ki)
+                + 2.0 * u1[i] * k_dot[i] * k_dot[i] / (ki * ki * ki)
+        });
+
+        // Stage 2 (14) and its exact rate.
+        let c = gains.stage_weight;
+        let z1_err = z1 - z1d;
+        let z2d = z1d_dot - z1_err * gains.k_z1 - k.component_mul(&s) / c;
+        let z2d_dot = z1d_ddot
+            - (z1_dot - z1d_dot) * gains.k_z1
+            - (k_dot.component_mul(&s) + k.component_mul(&s1)) / c;
+        let z2_err = z1_dot - z2d;
+
+        // Control law (21) and the third stage's update laws (22).
+        let accel = q_ddot + z2d_dot;
+        let tau = est.actuator_inertia.component_mul(&accel) - z2_err * gains.k_z2 - z1_err * c
+            + est.actuator_damping.component_mul(&qm_dot)
+            + est.stiffness_control.component_mul(&z1);
+        let j_update = -accel.component_mul(&z2_err) * gains.gamma_j;
+        let j_dot = Vector6::from_fn(|i, _| {
+            scalar(
+                &self.inertia_projection,
+                est.actuator_inertia[i],
+                j_update[i],
+            )
+        });
+        let b_dot = -qm_dot.component_mul(&z2_err) * gains.gamma_b;
+        let k2_update = -z1.component_mul(&z2_err) * gains.gamma_k2;
+        let k2_dot = Vector6::from_fn(|i, _| {
+            scalar(&self.projection, est.stiffness_control[i], k2_update[i])
+        });
+
+        // Explicit Euler on the estimates, at the control period.
+        let next = &mut self.estimates;
+        next.rigid_body += theta_dot * dt;
+        next.stiffness += k_dot * dt;
+        next.stiffness_control += k2_dot * dt;
+        next.actuator_inertia += j_dot * dt;
+        next.actuator_damping += b_dot * dt;
+
+        self.last = Some(LastUpdate {
+            pose,
+            twist,
+            s,
+            e,
+            z1_err,
+            z2_err,
+        });
+        ValveCommand {
+            volts: tau / self.newtons_per_volt,
+        }
+    }
+
+    fn reset(&mut self) {
+        self.estimates = self.initial.clone();
+        self.last_time = None;
+        self.last = None;
+        self.estimator.reset();
+        self.desired_pose = self.model.geometry().neutral_pose;
+    }
+
+    /// Computed on request (the recorder's), not every period: `V`'s
+    /// measurable part `½ sᵀM̂s + ½ K_p‖e‖² + ½ c‖z̃1‖² + ½ z̃2ᵀĴm z̃2` (the
+    /// parameter-error terms need the true parameters), the estimates and
+    /// the leg errors.
+    fn signals(&self) -> Signals {
+        let mut sig = Signals::default();
+        let Some(l) = &self.last else { return sig };
+        let mut model = self.model.clone();
+        model.set_parameters(InertialParameters {
+            theta: self.estimates.rigid_body,
+        });
+        let kinetic = model
+            .leg_space_terms(&l.pose, &l.twist)
+            .map_or(f64::NAN, |t| 0.5 * l.s.dot(&(t.mass * l.s)));
+        let g = &self.gains;
+        let lyapunov = kinetic
+            + 0.5 * g.k_p * l.e.norm_squared()
+            + 0.5 * g.stage_weight * l.z1_err.norm_squared()
+            + 0.5
+                * l.z2_err
+                    .dot(&self.estimates.actuator_inertia.component_mul(&l.z2_err));
+        sig.push("lyapunov_measurable", lyapunov);
+        sig.push("payload_mass_estimate_kg", self.estimates.rigid_body[0]);
+        for i in 0..6 {
+            sig.push(format!("leg{}/error_m", i + 1), -l.e[i]);
+            sig.push(
+                format!("leg{}/stiffness_estimate_n_per_m", i + 1),
+                self.estimates.stiffness[i],
+            );
+        }
+        sig
+    }
+}

@@ -1,0 +1,65 @@
+//! Gains and adaptation rates of the adaptive backstepping controller, with
+//! the reasoning for each default (docs/adaptive-backstepping.md, "Gains").
+
+/// Gains of [`AdaptiveBackstepping`](super::AdaptiveBackstepping). Scalar
+/// gains stand for `gain · I`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdaptiveGains {
+    /// `Λ` of `s = ė + Λe` [1/s]. Default 30.
+    pub lambda: f64,
+    /// `K_s` [N·s/m]. Default 3e4: the neglected `K̂⁻¹K_s ṡ` loop of the
+    /// second stage has gain `K_s/m` (268 /s on the lightest leg mode, 112 kg),
+    /// which must stay under `K_z1`.
+    pub k_s: f64,
+    /// `K_sp`, the `‖e‖²`-scheduled damping of eq. (3) [N·s/m³]. Default 1e8.
+    pub k_sp: f64,
+    /// `K_p` [N/m]. Default 1e6.
+    pub k_p: f64,
+    /// `K_z1` of the second stage [1/s]. Default 600: above `K_s/m` of every
+    /// mode, and `K_z1·h = 0.6` at the 1 ms period.
+    pub k_z1: f64,
+    /// `K_z2` of the control law [N·s/m]. Default 2e4.
+    pub k_z2: f64,
+    /// Weight `c` of `½ c ‖z̃1‖²` in `V2` [N/m]: makes the stages' units
+    /// agree. Default 4e7, the nominal leg stiffness.
+    pub stage_weight: f64,
+    /// `Γ_r`, rigid-body parameter adaptation (6a), scaled per parameter by
+    /// `parameter_scale²`. Default 2e3.
+    pub gamma_r: f64,
+    /// `Γ_k`, stiffness adaptation (6b) [N²/(m³·s)·…]. Default 1e15.
+    pub gamma_k: f64,
+    /// Adaptation of the third stage's stiffness estimate. Default 1e15.
+    pub gamma_k2: f64,
+    /// Adaptation of `Ĵm`. Default 1e-2.
+    pub gamma_j: f64,
+    /// Adaptation of `B̂m`. Default 1.
+    pub gamma_b: f64,
+    /// Lower bound of every stiffness estimate [N/m]. Default 1.5e7.
+    pub stiffness_lower_bound: f64,
+    /// Lower bound of every `Ĵm` [kg]. Default 2.
+    pub inertia_lower_bound: f64,
+    /// Exponent `μ` of the projection's convex function. Default 2.
+    pub projection_exponent: f64,
+}
+
+impl Default for AdaptiveGains {
+    fn default() -> Self {
+        Self {
+            lambda: 30.0,
+            k_s: 3e4,
+            k_sp: 1e8,
+            k_p: 1e6,
+            k_z1: 600.0,
+            k_z2: 2e4,
+            stage_weight: 4e7,
+            gamma_r: 0.02,
+            gamma_k: 1e13,
+            gamma_k2: 1e13,
+            gamma_j: 1e-2,
+            gamma_b: 1.0,
+            stiffness_lower_bound: 1.5e7,
+            inertia_lower_bound: 2.0,
+            projection_exponent: 2.0,
+        }
+    }
+}

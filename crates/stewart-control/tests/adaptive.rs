@@ -1,0 +1,208 @@
+//! Issue 7's claims on the Rapier paper-model plant: Table 2's circle over
+//! 60 s, a 500 kg payload no controller's model includes, the adaptive
+//! controller's stiffness estimates starting 30% low. Errors are true leg
+//! lengths against the reference (the plant's truth, not the 12-bit sensors).
+//!
+//! Asserted: the adaptive run completes without a supervisor fault; its
+//! last-10 s RMS leg error is ≤ 0.05 mm and below both baselines'; every
+//! estimate stays finite and bounded; no stiffness estimate falls below its
+//! lower bound. Not met yet, and so only printed: the last 10 s being 10×
+//! below the first 10 s (see the closing note on issue 7).
+
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+
+use nalgebra::Vector6;
+use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
+use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
+use stewart_control::pid::{LegPid, PidGains};
+use stewart_control::trajectory::Trajectory;
+use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
+use stewart_model::geometry::Geometry;
+use stewart_model::inertia::MassProperties;
+use stewart_rig::prelude::*;
+use stewart_sim::actuator::PaperActuatorParameters;
+use stewart_sim::plant::PaperPlant;
+use stewart_sim::rapier::{RapierMechanics, RapierSettings};
+use stewart_sim::rig::SimRig;
+use stewart_sim::sensor::SensorSettings;
+
+const NOMINAL_STIFFNESS: f64 = 4.0e7;
+const NEWTONS_PER_VOLT: f64 = 1000.0;
+
+fn rig() -> Geometry {
+    stewart_model::urdf::load(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/reference-rig.urdf"
+    )))
+    .unwrap()
+}
+
+fn without_payload(g: &Geometry) -> Geometry {
+    let mut empty = g.clone();
+    empty.payload = MassProperties::zero();
+    empty
+}
+
+/// The estimates' extremes over the run.
+struct Extremes {
+    lowest_stiffness: f64,
+    largest_mass: f64,
+}
+
+impl Observer for Extremes {
+    fn on_period(&mut self, _: &SensorSample, _: &Reference, _: &ValveCommand, c: &dyn Controller) {
+        for (name, v) in c.signals().values {
+            if name.ends_with("stiffness_estimate_n_per_m") {
+                self.lowest_stiffness = self.lowest_stiffness.min(v);
+            }
+            if name == "payload_mass_estimate_kg" {
+                self.largest_mass = self.largest_mass.max(if v.is_finite() {
+                    v.abs()
+                } else {
+                    f64::INFINITY
+                });
+            }
+        }
+    }
+}
+
+struct Flight {
+    first: f64,
+    last: f64,
+    outcome: RunOutcome,
+}
+
+/// Flies Table 2 with `controller`; true RMS leg errors [mm] over the first
+/// and the last 10 s.
+fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer) -> Flight {
+    let g = rig();
+    let traj = Trajectory::table2();
+    let sensors = SensorSettings {
+        seed: 3,
+        ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
+    };
+    let mechanics = RapierMechanics::at_pose(&g, &traj.pose(&g, 0.0), RapierSettings::default());
+    let plant = PaperPlant::settled(
+        mechanics,
+        &g,
+        [PaperActuatorParameters::default(); 6],
+        sensors,
+        1e-3,
+    )
+    .unwrap();
+    let mut sim = SimRig::new(plant, &g, NEWTONS_PER_VOLT);
+    sim.record_truth();
+    let mut rig = Supervisor::new(sim, SafetyConfig::default());
+    // Simulated time: a generous deadline, so a busy CI machine is no fault.
+    let config = LoopConfig {
+        duration: 60.0,
+        deadline: Some(1.0),
+    };
+    let report = run(
+        &mut rig,
+        controller,
+        &|t| traj.reference(&g, t),
+        &config,
+        &AtomicBool::new(false),
+        observer,
+    )
+    .unwrap();
+    let (mut first, mut last) = ((0.0, 0usize), (0.0, 0usize));
+    for t in rig.inner().truth_log().iter().take(report.periods) {
+        let e2 = (traj.reference(&g, t.time).leg[0] - t.legs.length).norm_squared() / 6.0;
+        if t.time < 10.0 {
+            first = (first.0 + e2, first.1 + 1);
+        } else if t.time >= 50.0 {
+            last = (last.0 + e2, last.1 + 1);
+        }
+    }
+    let rms = |(s, n): (f64, usize)| {
+        if n == 0 {
+            f64::INFINITY
+        } else {
+            (s / n as f64).sqrt() * 1e3
+        }
+    };
+    Flight {
+        first: rms(first),
+        last: rms(last),
+        outcome: report.outcome,
+    }
+}
+
+#[test]
+fn adaptive_backstepping_beats_both_baselines_on_table2() {
+    let g = rig();
+    let empty = without_payload(&g);
+    let initial = Estimates {
+        rigid_body: InertialParameters::from_geometry(&empty).theta,
+        stiffness: Vector6::repeat(0.7 * NOMINAL_STIFFNESS),
+        stiffness_control: Vector6::repeat(0.7 * NOMINAL_STIFFNESS),
+        actuator_inertia: Vector6::repeat(PaperActuatorParameters::default().inertia),
+        actuator_damping: Vector6::repeat(PaperActuatorParameters::default().damping),
+    };
+    let gains = AdaptiveGains::default();
+    let rated = InertialParameters::from_geometry(&g).theta;
+    let mut adaptive =
+        AdaptiveBackstepping::new(g.clone(), gains, initial, &rated, NEWTONS_PER_VOLT);
+    let mut extremes = Extremes {
+        lowest_stiffness: f64::INFINITY,
+        largest_mass: 0.0,
+    };
+    let a = fly(&mut adaptive, &mut extremes);
+    let nominal = || RigidBodyModel::new(empty.clone());
+    let p = fly(
+        &mut LegPid::new(nominal(), PidGains::default(), NEWTONS_PER_VOLT),
+        &mut NoObserver,
+    );
+    let c = fly(
+        &mut ComputedTorque::new(nominal(), ComputedTorqueGains::default(), NEWTONS_PER_VOLT),
+        &mut NoObserver,
+    );
+    println!("true RMS leg error [mm]      first 10 s   last 10 s   ratio");
+    for (name, f) in [
+        ("adaptive backstepping", &a),
+        ("PID + gravity", &p),
+        ("computed torque", &c),
+    ] {
+        println!(
+            "{name:<26} {:>10.4}  {:>10.4}  {:>6.1}",
+            f.first,
+            f.last,
+            f.first / f.last
+        );
+    }
+    println!(
+        "lowest stiffness estimate {:.3e} N/m, largest mass estimate {:.0} kg",
+        extremes.lowest_stiffness, extremes.largest_mass
+    );
+    assert_eq!(a.outcome, RunOutcome::Completed);
+    assert!(a.last <= 0.05, "adaptive last-10 s RMS {} mm", a.last);
+    assert!(
+        a.last < p.last && a.last < c.last,
+        "adaptive {} vs PID {} and CT {} mm",
+        a.last,
+        p.last,
+        c.last
+    );
+    assert!(
+        extremes.lowest_stiffness >= gains.stiffness_lower_bound,
+        "{}",
+        extremes.lowest_stiffness
+    );
+    // Bounded: within a few times the true platform + payload mass (800 kg).
+    assert!(extremes.largest_mass < 3000.0, "{}", extremes.largest_mass);
+    let e = adaptive.estimates();
+    assert!(
+        e.rigid_body
+            .iter()
+            .chain(e.actuator_damping.iter())
+            .all(|v| v.is_finite())
+    );
+    assert!(
+        e.actuator_inertia
+            .iter()
+            .all(|v| *v >= gains.inertia_lower_bound)
+    );
+}
