@@ -30,6 +30,8 @@ enum Command {
     Fk(commands::fk::Args),
     /// Run a scenario headless: metrics, time series, verdict.
     Run(commands::run::Args),
+    /// The bench's own performance figures in one table.
+    Bench(commands::bench::Args),
     /// Leg forces of a pose, velocity and acceleration (inverse dynamics).
     Dynamics(commands::dynamics::Args),
     /// Single-axis excursions of the model beside Table 1 of the seed paper.
@@ -42,6 +44,7 @@ fn main() -> ExitCode {
         Command::Ik(args) => commands::ik::run(&args),
         Command::Fk(args) => commands::fk::run(&args),
         Command::Run(args) => commands::run::run(&args),
+        Command::Bench(args) => commands::bench::run(&args),
         Command::Dynamics(args) => commands::dynamics::run(&args),
         Command::Workspace(args) => commands::workspace::run(&args),
     };

@@ -1,5 +1,6 @@
 //! One module per subcommand: flags, wiring to the libraries, output.
 
+pub mod bench;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;

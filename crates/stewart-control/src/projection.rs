@@ -119,6 +119,35 @@ impl SmoothProjection {
         &self.direction * (-self.exponent * x.powf(self.exponent - 1.0) / self.denominator())
     }
 
+    /// `ℓ` and `∂ℓ/∂θ̂` for a one-dimensional estimate, without allocating.
+    ///
+    /// # Panics
+    /// When the projection is not one-dimensional.
+    pub fn ell_and_gradient_scalar(&self, estimate: f64) -> (f64, f64) {
+        assert_eq!(self.direction.len(), 1, "scalar projection");
+        let d = self.direction[0];
+        let x = (d * estimate).max(0.0);
+        let den = self.denominator();
+        (
+            (self.lower_bound.powf(self.exponent) - x.powf(self.exponent)) / den,
+            -self.exponent * x.powf(self.exponent - 1.0) * d / den,
+        )
+    }
+
+    /// `Proj(θ̂, ψ)` for a one-dimensional estimate, without allocating; the
+    /// same as [`SmoothProjection::project`].
+    ///
+    /// # Panics
+    /// When the projection is not one-dimensional.
+    pub fn project_scalar(&self, estimate: f64, update: f64) -> f64 {
+        let (ell, p) = self.ell_and_gradient_scalar(estimate);
+        if ell <= 0.0 || p * update <= 0.0 {
+            update
+        } else {
+            update * (1.0 - ell.min(1.0))
+        }
+    }
+
     /// `Proj(θ̂, ψ)`.
     pub fn project(&self, estimate: &DVector<f64>, update: &DVector<f64>) -> DVector<f64> {
         let ell = self.ell(estimate);
@@ -231,6 +260,18 @@ mod tests {
         }
         assert!(lowest >= 1.0e7 - 2.0e6 - 1.0, "{lowest}");
         assert!(lowest < 1.0e7, "the run reached the layer: {lowest}");
+    }
+
+    #[test]
+    fn scalar_path_equals_the_general_one() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let p = SmoothProjection::scalar(2.0, 0.5, 3.0).unwrap();
+        for _ in 0..1000 {
+            let (x, psi) = (rng.random_range(1.4..3.0), rng.random_range(-2.0..2.0));
+            let general =
+                p.project(&DVector::from_element(1, x), &DVector::from_element(1, psi))[0];
+            assert!((p.project_scalar(x, psi) - general).abs() <= 1e-12 * (1.0 + general.abs()));
+        }
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! The controller: state, one update, the estimates' integration.
 
-use nalgebra::{DVector, Matrix6, SMatrix, Vector6};
+use nalgebra::{Matrix6, SMatrix, Vector6};
 use num_dual::Dual2_64;
 use stewart_model::dynamics::{InertialParameters, PARAMETER_COUNT, RigidBodyModel, Theta, lift};
 use stewart_model::geometry::Geometry;
@@ -11,10 +11,28 @@ use stewart_rig::sample::{SensorSample, ValveCommand};
 
 use super::gains::AdaptiveGains;
 use super::lift::{jet6, lift2, twist2};
-use crate::estimator::PoseEstimator;
 use crate::projection::SmoothProjection;
 
-type Regressor = SMatrix<f64, 6, PARAMETER_COUNT>;
+/// `Y_d = Aᵀ Y_x` and its time derivatives, carried by `Dual2` numbers.
+struct DesiredRegressor {
+    task: SMatrix<Dual2_64, 6, PARAMETER_COUNT>,
+    inverse: Matrix6<Dual2_64>,
+}
+
+impl DesiredRegressor {
+    /// `(Y_d θ, Ẏ_d θ, Ÿ_d θ)`.
+    fn times(&self, theta: &Theta) -> (Vector6<f64>, Vector6<f64>, Vector6<f64>) {
+        let t = theta.map(Dual2_64::from);
+        let v = self.inverse.transpose() * (self.task * t);
+        (v.map(|d| d.re), v.map(|d| d.v1), v.map(|d| d.v2))
+    }
+
+    /// `(Y_dᵀ s, Ẏ_dᵀ s)`.
+    fn transpose_times(&self, s: &Vector6<f64>) -> (Theta, Theta) {
+        let v = self.task.transpose() * (self.inverse * s.map(Dual2_64::from));
+        (v.map(|d| d.re), v.map(|d| d.v1))
+    }
+}
 
 /// The controller's parameter estimates.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,7 +58,6 @@ pub struct AdaptiveBackstepping {
     scale: Theta,
     projection: SmoothProjection,
     inertia_projection: SmoothProjection,
-    estimator: PoseEstimator,
     desired_pose: Pose,
     fk: ForwardKinematics,
     newtons_per_volt: f64,
@@ -51,8 +68,8 @@ pub struct AdaptiveBackstepping {
 /// What the last update saw, for [`Controller::signals`].
 #[derive(Debug, Clone, Copy)]
 struct LastUpdate {
-    pose: Pose,
-    twist: Twist,
+    q: Vector6<f64>,
+    q_dot: Vector6<f64>,
     s: Vector6<f64>,
     e: Vector6<f64>,
     z1_err: Vector6<f64>,
@@ -60,10 +77,7 @@ struct LastUpdate {
 }
 
 fn scalar(p: &SmoothProjection, estimate: f64, update: f64) -> f64 {
-    p.project(
-        &DVector::from_element(1, estimate),
-        &DVector::from_element(1, update),
-    )[0]
+    p.project_scalar(estimate, update)
 }
 
 /// `d/dt Proj(k̂, ψ)` for a scalar estimate, given `k̂̇` and `ψ̇` (the
@@ -75,9 +89,7 @@ fn scalar_rate(
     update: f64,
     update_rate: f64,
 ) -> f64 {
-    let x = DVector::from_element(1, estimate);
-    let ell = p.ell(&x);
-    let grad = p.gradient(&x)[0];
+    let (ell, grad) = p.ell_and_gradient_scalar(estimate);
     if ell <= 0.0 || grad * update <= 0.0 {
         update_rate
     } else {
@@ -121,7 +133,6 @@ impl AdaptiveBackstepping {
             scale,
             projection,
             inertia_projection,
-            estimator: PoseEstimator::new(geometry),
             desired_pose,
             fk: ForwardKinematics {
                 max_condition: f64::INFINITY,
@@ -138,9 +149,11 @@ impl AdaptiveBackstepping {
         &self.estimates
     }
 
-    /// The desired regressor `Y_d` and its first two time derivatives, from
-    /// the reference's four derivatives.
-    fn desired_regressor(&mut self, r: &Reference) -> (Regressor, Regressor, Regressor) {
+    /// The desired regressor and its first two time derivatives as dual
+    /// numbers, in the factored form `Y_d = Aᵀ Y_x` (see
+    /// [`RigidBodyModel::task_space_regressor`]), from the reference's four
+    /// derivatives.
+    fn desired_regressor(&mut self, r: &Reference) -> DesiredRegressor {
         if let Ok(sol) = self
             .fk
             .solve(self.model.geometry(), &r.leg[0], &self.desired_pose)
@@ -158,16 +171,16 @@ impl AdaptiveBackstepping {
         let jj = leg_jacobian(g, &lift2(&pose, &w, &w_dot));
         let (j1, j2) = (jj.map(|d| d.v1), jj.map(|d| d.v2));
         let w_ddot = a * (r.leg[3] - j1 * w_dot * 2.0 - j2 * w);
-        let y = self
+        let (task, inverse) = self
             .model
-            .regressor::<Dual2_64>(
+            .task_space_regressor::<Dual2_64>(
                 &lift2(&pose, &w, &w_dot),
                 &twist2(&w, &w_dot, &w_ddot),
                 &jet6(&r.leg[1], &r.leg[2], &r.leg[3]),
                 &jet6(&r.leg[2], &r.leg[3], &r.leg[4]),
             )
             .expect("desired pose is regular");
-        (y.map(|d| d.re), y.map(|d| d.v1), y.map(|d| d.v2))
+        DesiredRegressor { task, inverse }
     }
 }
 
@@ -186,8 +199,7 @@ impl Controller for AdaptiveBackstepping {
         let (q, q_dot) = (sample.leg_length, sample.leg_rate);
         // q̇m, for the damping term of (1b), from the measured ż1 and q̇.
         let qm_dot = z1_dot + q_dot;
-        let (y_d, y_d1, y_d2) = self.desired_regressor(r);
-        let (pose, twist) = self.estimator.update(&q, &q_dot);
+        let y_d = self.desired_regressor(r);
         let est = self.estimates.clone();
         let k = est.stiffness;
         // The unmeasured link acceleration: q̇_r = q̈_d − Λė, exact on the
@@ -203,16 +215,18 @@ impl Controller for AdaptiveBackstepping {
         let s = e1 + e * lambda;
         let s1 = e2 + e1 * lambda;
         let damping = gains.k_s + gains.k_sp * e.norm_squared();
-        let u1 = y_d * est.rigid_body - s * damping - e * gains.k_p;
+        let (y_theta, y1_theta, y2_theta) = y_d.times(&est.rigid_body);
+        let u1 = y_theta - s * damping - e * gains.k_p;
         let z1d = u1.component_div(&k);
         let gamma_r = self.scale.map(|v| v * v * gains.gamma_r);
-        let theta_dot = -(y_d.transpose() * s).component_mul(&gamma_r);
+        let (yt_s, y1t_s) = y_d.transpose_times(&s);
+        let theta_dot = -yt_s.component_mul(&gamma_r);
         let psi = z1.component_mul(&s) * gains.gamma_k;
         let k_dot = Vector6::from_fn(|i, _| scalar(&self.projection, k[i], psi[i]));
 
         let e3 = q_dddot - r.leg[3];
         let s2 = e3 + e2 * lambda;
-        let theta_ddot = -(y_d1.transpose() * s + y_d.transpose() * s1).component_mul(&gamma_r);
+        let theta_ddot = -(y1t_s + y_d.transpose_times(&s1).0).component_mul(&gamma_r);
         let psi_dot = (z1_dot.component_mul(&s) + z1.component_mul(&s1)) * gains.gamma_k;
         let k_ddot = Vector6::from_fn(|i, _| {
             scalar_rate(&self.projection, k[i], k_dot[i], psi[i], psi_dot[i])
@@ -220,11 +234,10 @@ impl Controller for AdaptiveBackstepping {
 
         // Exact ż1d and z̈1d (elementwise: K̂ is diagonal).
         let ee1 = e.dot(&e1);
-        let u1_dot = y_d1 * est.rigid_body + y_d * theta_dot
-            - s * (2.0 * gains.k_sp * ee1)
-            - s1 * damping
-            - e1 * gains.k_p;
-        let u1_ddot = y_d2 * est.rigid_body + y_d1 * theta_dot * 2.0 + y_d * theta_ddot
+        let (y_theta_dot, y1_theta_dot, _) = y_d.times(&theta_dot);
+        let u1_dot =
+            y1_theta + y_theta_dot - s * (2.0 * gains.k_sp * ee1) - s1 * damping - e1 * gains.k_p;
+        let u1_ddot = y2_theta + y1_theta_dot * 2.0 + y_d.times(&theta_ddot).0
             - s * (2.0 * gains.k_sp * (e1.dot(&e1) + e.dot(&e2)))
             - s1 * (4.0 * gains.k_sp * ee1)
             - s2 * damping
@@ -273,8 +286,8 @@ impl Controller for AdaptiveBackstepping {
         next.actuator_damping += b_dot * dt;
 
         self.last = Some(LastUpdate {
-            pose,
-            twist,
+            q,
+            q_dot,
             s,
             e,
             z1_err,
@@ -289,7 +302,6 @@ impl Controller for AdaptiveBackstepping {
         self.estimates = self.initial.clone();
         self.last_time = None;
         self.last = None;
-        self.estimator.reset();
         self.desired_pose = self.model.geometry().neutral_pose;
     }
 
@@ -304,8 +316,19 @@ impl Controller for AdaptiveBackstepping {
         model.set_parameters(InertialParameters {
             theta: self.estimates.rigid_body,
         });
-        let kinetic = model
-            .leg_space_terms(&l.pose, &l.twist)
+        // The measured pose, solved here rather than every period: only the
+        // recorder asks for V.
+        let g = model.geometry();
+        let kinetic = self
+            .fk
+            .solve(g, &l.q, &self.desired_pose)
+            .ok()
+            .and_then(|sol| {
+                let w = leg_jacobian(g, &sol.pose).lu().solve(&l.q_dot)?;
+                model
+                    .leg_space_terms(&sol.pose, &Twist::from_vector(&w))
+                    .ok()
+            })
             .map_or(f64::NAN, |t| 0.5 * l.s.dot(&(t.mass * l.s)));
         let g = &self.gains;
         let lyapunov = kinetic

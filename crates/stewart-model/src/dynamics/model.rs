@@ -263,7 +263,38 @@ impl RigidBodyModel {
         Ok((terms, self.regressor_of(pose, &motion, nu, nu_dot)))
     }
 
+    /// The regressor in task space with the leg Jacobian's inverse:
+    /// `(Y_x, A)` with `Y = Aᵀ Y_x`. Products `Y θ = Aᵀ (Y_x θ)` and
+    /// `Yᵀ s = Y_xᵀ (A s)` then cost a matrix-vector product each instead of
+    /// the 6×6×34 product that forms `Y`.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Singular`] when the leg Jacobian is not invertible.
+    pub fn task_space_regressor<T: RealField + Copy>(
+        &self,
+        pose: &Pose<T>,
+        twist: &Twist<T>,
+        nu: &Vector6<T>,
+        nu_dot: &Vector6<T>,
+    ) -> Result<(Regressor<T>, Matrix6<T>), KinematicsError> {
+        let motion = self.motion(pose, twist)?;
+        Ok((
+            self.task_regressor(pose, &motion, nu, nu_dot),
+            motion.inverse,
+        ))
+    }
+
     fn regressor_of<T: RealField + Copy>(
+        &self,
+        pose: &Pose<T>,
+        motion: &Motion<T>,
+        nu: &Vector6<T>,
+        nu_dot: &Vector6<T>,
+    ) -> Regressor<T> {
+        motion.inverse.transpose() * self.task_regressor(pose, motion, nu, nu_dot)
+    }
+
+    fn task_regressor<T: RealField + Copy>(
         &self,
         pose: &Pose<T>,
         motion: &Motion<T>,
@@ -301,7 +332,7 @@ impl RigidBodyModel {
             task.set_column(base + 2, &column(o, o, one, o));
             task.set_column(base + 3, &column(o, o, o, one));
         }
-        motion.inverse.transpose() * task
+        task
     }
 
     /// Leg forces [N] that move the platform along `pose`, `twist`, `twist_rate`

@@ -1,0 +1,210 @@
+//! `stewart bench`: one table of the bench's own performance figures.
+//!
+//! Each figure is the median of 15 timed batches (each about 20 ms of
+//! work) after a warm-up batch, on the reference rig, single-threaded.
+
+use std::hint::black_box;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::Result;
+use nalgebra::{Vector3, Vector6};
+use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
+use stewart_control::pid::{LegPid, PidGains};
+use stewart_control::trajectory::Trajectory;
+use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
+use stewart_model::kinematics::{ForwardKinematics, leg_lengths};
+use stewart_model::pose::Twist;
+use stewart_rig::controller::Controller;
+use stewart_rig::sample::SensorSample;
+use stewart_sim::actuator::PaperActuatorParameters;
+use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
+use stewart_sim::mechanics::Mechanics;
+use stewart_sim::plant::PaperPlant;
+use stewart_sim::rapier::{RapierMechanics, RapierSettings};
+use stewart_sim::sensor::SensorSettings;
+
+use crate::model::ModelArg;
+
+/// Flags of `stewart bench`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub model: ModelArg,
+    /// Print JSON: an array of `{name, seconds_per_call, target_seconds, real_time_factor}`.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Median time per call [s] of `f`.
+fn time_per_call(mut f: impl FnMut()) -> f64 {
+    let mut calls = 1usize;
+    loop {
+        let start = Instant::now();
+        for _ in 0..calls {
+            f();
+        }
+        if start.elapsed().as_secs_f64() > 0.02 {
+            break;
+        }
+        calls *= 2;
+    }
+    let mut samples: Vec<f64> = (0..15)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..calls {
+                f();
+            }
+            start.elapsed().as_secs_f64() / calls as f64
+        })
+        .collect();
+    samples.sort_by(f64::total_cmp);
+    samples[samples.len() / 2]
+}
+
+fn plant_period<M: Mechanics>(mechanics: M, g: &stewart_model::geometry::Geometry) -> Result<f64> {
+    let sensors = SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max);
+    let mut plant = PaperPlant::settled(
+        mechanics,
+        g,
+        [PaperActuatorParameters::default(); 6],
+        sensors,
+        1e-3,
+    )?;
+    let hold = plant.truth().leg_forces;
+    let mut k = 0u64;
+    Ok(time_per_call(|| {
+        k += 1;
+        let tau = hold + Vector6::repeat(50.0 * (k as f64 * 2e-3 * std::f64::consts::PI).sin());
+        plant.step(&tau).expect("plant steps");
+        black_box(plant.sample());
+    }))
+}
+
+/// Runs the command.
+pub fn run(args: &Args) -> Result<ExitCode> {
+    let g = args.model.load()?;
+    let model = RigidBodyModel::new(g.clone());
+    let pose = g
+        .neutral_pose
+        .offset_by(&Vector6::new(0.05, -0.04, 0.03, 0.05, 0.04, -0.1));
+    let previous = pose.offset_by(&Vector6::new(5e-4, 0.0, -3e-4, 1e-3, 0.0, 5e-4));
+    let lengths = leg_lengths(&g, &pose);
+    let twist = Twist {
+        linear: Vector3::new(0.1, -0.2, 0.05),
+        angular: Vector3::new(0.3, 0.1, -0.2),
+    };
+    let nu = Vector6::new(0.1, -0.1, 0.05, 0.0, 0.02, -0.03);
+    let fk = ForwardKinematics::default();
+    let traj = Trajectory::table2();
+    let reference = traj.reference(&g, 12.3);
+    let sample = SensorSample {
+        time: 12.3,
+        leg_length: leg_lengths(&g, &traj.pose(&g, 12.3)),
+        leg_rate: reference.leg[1],
+        dropped: [false; 6],
+        deflection: Some(Vector6::repeat(3.6e-5)),
+        deflection_rate: Some(Vector6::zeros()),
+    };
+    let theta = InertialParameters::from_geometry(&g).theta;
+    let initial = Estimates {
+        rigid_body: theta,
+        stiffness: Vector6::repeat(2.8e7),
+        stiffness_control: Vector6::repeat(2.8e7),
+        actuator_inertia: Vector6::repeat(20.0),
+        actuator_damping: Vector6::repeat(4000.0),
+    };
+    let mut adaptive =
+        AdaptiveBackstepping::new(g.clone(), AdaptiveGains::default(), initial, &theta, 1000.0);
+    let mut pid = LegPid::new(model.clone(), PidGains::default(), 1000.0);
+    let mut time = 12.3;
+    let mut rows: Vec<(&str, f64, Option<f64>, bool)> = vec![
+        (
+            "ik: pose -> six leg lengths",
+            time_per_call(|| {
+                black_box(leg_lengths(&g, black_box(&pose)));
+            }),
+            Some(1e-6),
+            false,
+        ),
+        (
+            "fk: from the previous solution",
+            time_per_call(|| drop(black_box(fk.solve(&g, &lengths, &previous)))),
+            Some(20e-6),
+            false,
+        ),
+        (
+            "dynamics: M, C, G and Y together",
+            time_per_call(|| {
+                drop(black_box(
+                    model.terms_and_regressor(&pose, &twist, &nu, &nu),
+                ))
+            }),
+            Some(5e-6),
+            false,
+        ),
+        (
+            "controller: adaptive backstepping update",
+            time_per_call(|| {
+                time += 1e-3;
+                black_box(adaptive.update(&SensorSample { time, ..sample }, &reference));
+            }),
+            Some(20e-6),
+            false,
+        ),
+        (
+            "controller: PID update",
+            time_per_call(|| {
+                black_box(pid.update(&sample, &reference));
+            }),
+            None,
+            false,
+        ),
+    ];
+    rows.push((
+        "plant: Rapier, one 1 ms period",
+        plant_period(RapierMechanics::new(&g, RapierSettings::default()), &g)?,
+        Some(1e-3 / 50.0),
+        true,
+    ));
+    rows.push((
+        "plant: analytic, one 1 ms period",
+        plant_period(AnalyticMechanics::new(&g, AnalyticSettings::default()), &g)?,
+        Some(1e-3 / 2000.0),
+        true,
+    ));
+    if args.json {
+        let out: Vec<_> = rows
+            .iter()
+            .map(|(name, t, target, plant)| {
+                serde_json::json!({
+                    "name": name,
+                    "seconds_per_call": t,
+                    "target_seconds": target,
+                    "real_time_factor": if *plant { Some(1e-3 / t) } else { None },
+                })
+            })
+            .collect();
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(ExitCode::SUCCESS);
+    }
+    println!(
+        "{:<44} {:>12} {:>12} {:>8}",
+        "figure", "time", "target", "met"
+    );
+    for (name, t, target, plant) in &rows {
+        let shown = if *plant {
+            format!("{:.0}x RT", 1e-3 / t)
+        } else {
+            format!("{:.2} µs", t * 1e6)
+        };
+        let goal = match (target, plant) {
+            (Some(g), true) => format!("{:.0}x RT", 1e-3 / g),
+            (Some(g), false) => format!("{:.2} µs", g * 1e6),
+            (None, _) => "-".to_string(),
+        };
+        let met = target.map_or("-", |g| if *t <= g { "yes" } else { "no" });
+        println!("{name:<44} {shown:>12} {goal:>12} {met:>8}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
