@@ -30,6 +30,8 @@ enum Command {
     Fk(commands::fk::Args),
     /// Run a scenario headless: metrics, time series, verdict.
     Run(commands::run::Args),
+    /// One scenario over a grid or a Monte Carlo of varied figures, in parallel.
+    Sweep(commands::sweep::Args),
     /// The bench's own performance figures in one table.
     Bench(commands::bench::Args),
     /// Leg forces of a pose, velocity and acceleration (inverse dynamics).
@@ -45,6 +47,7 @@ fn main() -> ExitCode {
         Command::Fk(args) => commands::fk::run(&args),
         Command::Run(args) => commands::run::run(&args),
         Command::Bench(args) => commands::bench::run(&args),
+        Command::Sweep(args) => commands::sweep::run(&args),
         Command::Dynamics(args) => commands::dynamics::run(&args),
         Command::Workspace(args) => commands::workspace::run(&args),
     };

@@ -359,13 +359,26 @@ fn bad_scenarios_are_rejected_before_running_naming_file_field_and_value() {
         ),
         (
             "outside",
-            SHORT_SINE.replace("amplitude_mm = 20.0", "amplitude_mm = 300.0"),
+            SHORT_SINE
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 150.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 0.1")
+                .replace("blend_s = 1.0", "blend_s = 3.0")
+                .replace("duration_s = 3.0", "duration_s = 6.0"),
             "leaves the workspace",
         ),
         (
             "too-fast",
-            SHORT_SINE.replace("frequency_hz = 0.5", "frequency_hz = 4.0"),
+            SHORT_SINE
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 5.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 8.0"),
             "beyond Table 1's ±1 g",
+        ),
+        (
+            "too-quick",
+            SHORT_SINE
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 100.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 0.6"),
+            "beyond the supervisor's 0.3 m/s",
         ),
         (
             "missing",
@@ -460,4 +473,141 @@ fn every_shipped_scenario_passes() {
             stderr(&o)
         );
     }
+}
+
+const SWEEP_BASE: &str = r#"
+[scenario]
+name = "sw"
+duration_s = 2.0
+[plant]
+mechanics = "analytic"
+[payload]
+mass_kg = 500.0
+[trajectory]
+kind = "table2-circle"
+[controller]
+kind = "pid"
+[criteria]
+rms_leg_error_mm = 1.0
+"#;
+
+fn csv_rows(path: &Path) -> Vec<String> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(str::to_owned)
+        .collect()
+}
+
+#[test]
+fn sweep_runs_the_grid_and_shards_merge_back_to_it() {
+    let dir = temp_dir("sweep");
+    let scenario = write_scenario(&dir, "sw", SWEEP_BASE);
+    let s = scenario.to_str().unwrap();
+    let full = dir.join("full");
+    let o = stewart(&[
+        "sweep",
+        s,
+        "--vary",
+        "payload_kg=0..500:3",
+        "--vary",
+        "f=0.25..0.5:2",
+        "--out",
+        full.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        stderr(&o)
+    );
+    let rows = csv_rows(&full.join("sweep.csv"));
+    assert_eq!(rows.len(), 1 + 6, "{rows:?}");
+    assert!(rows[0].starts_with("run,payload_kg,f,pass"));
+    assert!(
+        rows[1].starts_with("0,0,0.25,true") && rows[6].starts_with("5,500,0.5,true"),
+        "{rows:?}"
+    );
+    for i in 0..6 {
+        assert!(full.join(format!("run-{i:04}/metrics.json")).exists());
+    }
+    // Two shards, merged, give the same table.
+    let shards = dir.join("shards");
+    for k in ["1/2", "2/2"] {
+        let o = stewart(&[
+            "sweep",
+            s,
+            "--vary",
+            "payload_kg=0..500:3",
+            "--vary",
+            "f=0.25..0.5:2",
+            "--shard",
+            k,
+            "--out",
+            shards.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    }
+    let merged = dir.join("merged");
+    let o = stewart(&[
+        "sweep",
+        "--merge",
+        shards.join("sweep-shard-1-of-2.csv").to_str().unwrap(),
+        shards.join("sweep-shard-2-of-2.csv").to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let strip = |rows: Vec<String>| {
+        rows.into_iter()
+            .map(|r| r.rsplit_once(',').unwrap().0.to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        strip(csv_rows(&merged.join("sweep.csv"))),
+        strip(rows),
+        "everything but the wall-clock column agrees"
+    );
+}
+
+#[test]
+fn monte_carlo_sweep_is_deterministic_per_seed_and_checks_every_run_first() {
+    let dir = temp_dir("sweep_mc");
+    let scenario = write_scenario(&dir, "sw", SWEEP_BASE);
+    let s = scenario.to_str().unwrap();
+    let run_mc = |out: &str| {
+        let o = stewart(&[
+            "sweep",
+            s,
+            "--vary",
+            "payload_kg=100..400:1",
+            "--monte-carlo",
+            "3",
+            "--seed",
+            "9",
+            "--out",
+            dir.join(out).to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        csv_rows(&dir.join(out).join("sweep.csv"))
+            .into_iter()
+            .map(|r| r.split(',').take(2).collect::<Vec<_>>().join(","))
+            .collect::<Vec<_>>()
+    };
+    let (a, b) = (run_mc("a"), run_mc("b"));
+    assert_eq!(a, b);
+    assert_eq!(a.len(), 4);
+    // A varied value out of range stops the sweep before any run.
+    let o = stewart(&[
+        "sweep",
+        s,
+        "--vary",
+        "payload_kg=0..5000:2",
+        "--out",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("payload_kg = 5000"), "{}", stderr(&o));
+    assert!(!dir.join("bad").exists());
 }

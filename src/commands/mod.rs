@@ -5,4 +5,5 @@ pub mod dynamics;
 pub mod fk;
 pub mod ik;
 pub mod run;
+pub mod sweep;
 pub mod workspace;

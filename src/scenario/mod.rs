@@ -2,6 +2,7 @@
 //! into an SI [`Scenario`] before anything runs.
 
 pub mod file;
+pub mod vary;
 
 use std::path::{Path, PathBuf};
 
@@ -424,6 +425,17 @@ fn check_envelope(
                 "{}: field `trajectory` turns at {:.1} °/s² at t = {t:.2} s, beyond Table 1's ±60 °/s²",
                 p.display(),
                 angular.to_degrees()
+            );
+        }
+        // The supervisor would stop a leg moving faster than its limit.
+        let max_speed = stewart_rig::supervisor::SafetyConfig::default().max_leg_speed;
+        let rates = trajectory.reference(geometry, t).leg[1];
+        if let Some(i) = rates.iter().position(|r| r.abs() > max_speed) {
+            bail!(
+                "{}: field `trajectory` drives leg {} at {:.3} m/s at t = {t:.2} s, beyond the supervisor's {max_speed} m/s",
+                p.display(),
+                i + 1,
+                rates[i].abs()
             );
         }
     }

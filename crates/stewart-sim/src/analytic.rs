@@ -1,8 +1,8 @@
 //! The analytic plant: the leg-space rigid-body model of `stewart-model`
 //! integrated directly, for fast sweeps. Legs are spin-free and joints exact,
-//! so there are no closure gaps.
+//! so there are no closure gaps; the end stops are stiff one-sided buffers.
 
-use nalgebra::{Matrix6, UnitQuaternion, Vector3};
+use nalgebra::{Matrix6, UnitQuaternion, Vector3, Vector6};
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::inertia::MassProperties;
@@ -11,6 +11,30 @@ use stewart_model::pose::{Pose, Twist};
 
 use crate::error::SimError;
 use crate::mechanics::{LegDrive, LegMotion, Mechanics};
+
+/// Stiffness of the end-of-stroke stops [N/m]: a buffer of 100 MN/m, well
+/// above the 40 MN/m legs, stable in the 0.25 ms substeps (ω·h ≈ 0.24 on the
+/// lightest leg mode).
+pub const END_STOP_STIFFNESS: f64 = 1e8;
+/// Damping of the end stops while compressed [N·s/m].
+pub const END_STOP_DAMPING: f64 = 2e5;
+
+/// Forces of the end-of-stroke stops [N], pushing a leg back into its
+/// stroke when it is beyond an end; zero inside, and never pulling.
+fn end_stop_forces(geometry: &Geometry, q: &Vector6<f64>, q_dot: &Vector6<f64>) -> Vector6<f64> {
+    Vector6::from_fn(|i, _| {
+        let leg = &geometry.legs[i];
+        let below = leg.length_min - q[i];
+        let above = q[i] - leg.length_max;
+        if below > 0.0 {
+            (END_STOP_STIFFNESS * below - END_STOP_DAMPING * q_dot[i]).max(0.0)
+        } else if above > 0.0 {
+            (-END_STOP_STIFFNESS * above - END_STOP_DAMPING * q_dot[i]).min(0.0)
+        } else {
+            0.0
+        }
+    })
+}
 
 /// Integration settings of the analytic plant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -97,8 +121,12 @@ impl Mechanics for AnalyticMechanics {
                     * Matrix6::from_diagonal(&drive.stiffness)
                     * jacobian
                     * (h * h);
+            let q_dot = jacobian * w;
+            let stops = end_stop_forces(self.model.geometry(), &q, &q_dot);
             let rhs = terms.mass * w
-                + (jacobian.transpose() * drive.forces_at(&q) - terms.coriolis * w - terms.gravity)
+                + (jacobian.transpose() * (drive.forces_at(&q) + stops)
+                    - terms.coriolis * w
+                    - terms.gravity)
                     * h;
             let w = lhs
                 .cholesky()

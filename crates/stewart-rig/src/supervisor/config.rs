@@ -28,9 +28,10 @@ pub struct SafetyConfig {
     pub park_margin: f64,
     /// Parking speed [m/s]. Default 0.02.
     pub park_speed: f64,
-    /// Parking position gain [V/m]. Default 200.
+    /// Parking position gain [V/m]. Default 2000 (2 MN/m through the
+    /// reference rig's 1000 N/V amplifier: a 1 kN hold mismatch leaves 0.5 mm).
     pub park_position_gain: f64,
-    /// Parking velocity gain [V/(m/s)]. Default 20.
+    /// Parking velocity gain [V/(m/s)]. Default 100.
     pub park_velocity_gain: f64,
     /// How long a stop holds the last good command before deactivating [s].
     /// Default 0.5.
@@ -53,8 +54,8 @@ impl Default for SafetyConfig {
             max_dropped: 10,
             park_margin: 0.005,
             park_speed: 0.02,
-            park_position_gain: 200.0,
-            park_velocity_gain: 20.0,
+            park_position_gain: 2000.0,
+            park_velocity_gain: 100.0,
             hold_time: 0.5,
             park_timeout: 30.0,
         }
