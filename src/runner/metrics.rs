@@ -16,7 +16,7 @@
 //! | `saturation_time_s` | time with any valve command saturated |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
-//! | `criteria` | per criterion: `name`, `limit`, `value`, `pass` |
+//! | `criteria` | per criterion: `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `settling_time_s`, `no_supervisor_fault` or `supervisor_fault_expected`), `limit`, `value`, `pass` |
 //! | `pass` | every criterion passed |
 
 use std::io::Write;
@@ -116,6 +116,22 @@ impl Metrics {
             .fold(0.0, f64::max)
             * 60_000.0;
         let faulted = matches!(report.outcome, RunOutcome::Faulted(_));
+        // Settling: from the step's end, the last time any leg is outside the band.
+        let settling = scenario.criteria.settling.map(|(limit, band)| {
+            let end = match scenario.trajectory {
+                stewart_control::trajectory::Trajectory::Step { start, rise, .. } => start + rise,
+                _ => 0.0,
+            };
+            let last_out = controlled
+                .iter()
+                .filter(|t| t.time >= end)
+                .filter(|t| {
+                    (scenario.trajectory.reference(g, t.time).leg[0] - t.legs.length).amax() > band
+                })
+                .map(|t| t.time)
+                .fold(end, f64::max);
+            (limit, last_out - end)
+        });
         let c = &scenario.criteria;
         let mut criteria = Vec::new();
         if let Some(limit) = c.rms_leg_error {
@@ -133,6 +149,9 @@ impl Metrics {
                 worst_max * 1e3,
                 worst_max <= limit,
             ));
+        }
+        if let Some((limit, time)) = settling {
+            criteria.push(("settling_time_s", limit, time, time <= limit));
         }
         if c.expect_supervisor_fault {
             criteria.push((

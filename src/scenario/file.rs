@@ -83,7 +83,7 @@ pub struct PayloadSection {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrajectorySection {
-    /// `"table2-circle"` or `"axis-sine"`.
+    /// `"table2-circle"`, `"axis-sine"` or `"step"`.
     pub kind: String,
     /// Circle radius [mm] (table2-circle). Default 100.
     #[serde(default)]
@@ -112,6 +112,12 @@ pub struct TrajectorySection {
     /// Blend-in time from rest [s]. Default 5.
     #[serde(default)]
     pub blend_s: Option<f64>,
+    /// Step start [s] (step). Default 1.
+    #[serde(default)]
+    pub start_s: Option<f64>,
+    /// Step rise time [s] (step). Default 0.5.
+    #[serde(default)]
+    pub rise_s: Option<f64>,
 }
 
 /// `[controller]`.
@@ -172,6 +178,13 @@ pub struct CriteriaSection {
     /// Start of the evaluation window [s]. Default 0.
     #[serde(default)]
     pub window_start_s: Option<f64>,
+    /// Largest settling time after a step [s]: from the step's end until
+    /// every leg stays within `settling_band_mm` of the reference.
+    #[serde(default)]
+    pub settling_time_s: Option<f64>,
+    /// Band of the settling time [mm]. Default 0.5.
+    #[serde(default)]
+    pub settling_band_mm: Option<f64>,
     /// Whether any supervisor fault fails the run. Default true.
     #[serde(default)]
     pub no_supervisor_fault: Option<bool>,

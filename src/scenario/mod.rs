@@ -62,6 +62,8 @@ pub struct Criteria {
     pub no_supervisor_fault: bool,
     /// A supervisor fault is expected.
     pub expect_supervisor_fault: bool,
+    /// Largest settling time after the step's end [s], with its band [m].
+    pub settling: Option<(f64, f64)>,
 }
 
 /// A checked scenario in SI units.
@@ -289,6 +291,17 @@ impl Scenario {
             window_start: c.and_then(|c| c.window_start_s).unwrap_or(0.0),
             no_supervisor_fault: c.and_then(|c| c.no_supervisor_fault).unwrap_or(true),
             expect_supervisor_fault: c.and_then(|c| c.expect_supervisor_fault).unwrap_or(false),
+            settling: match c.and_then(|c| c.settling_time_s) {
+                None => None,
+                Some(limit) => Some((
+                    positive(p, "criteria.settling_time_s", limit)?,
+                    positive(
+                        p,
+                        "criteria.settling_band_mm",
+                        c.and_then(|c| c.settling_band_mm).unwrap_or(0.5),
+                    )? * 1e-3,
+                )),
+            },
         };
         if !(0.0..duration).contains(&criteria.window_start) {
             return Err(bad(
@@ -337,42 +350,7 @@ fn trajectory(p: &Path, t: &file::TrajectorySection, duration: f64) -> Result<Tr
             blend,
         }),
         "axis-sine" => {
-            let name = t
-                .axis
-                .as_deref()
-                .ok_or_else(|| bad(p, "trajectory.axis", "missing", "axis-sine needs an axis"))?;
-            let axis = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
-                .iter()
-                .position(|a| *a == name)
-                .ok_or_else(|| {
-                    bad(
-                        p,
-                        "trajectory.axis",
-                        format!("{name:?}"),
-                        "expected surge, sway, heave, roll, pitch or yaw",
-                    )
-                })?;
-            let amplitude = if axis < 3 {
-                t.amplitude_mm.ok_or_else(|| {
-                    bad(
-                        p,
-                        "trajectory.amplitude_mm",
-                        "missing",
-                        "a translation needs amplitude_mm",
-                    )
-                })? * 1e-3
-            } else {
-                t.amplitude_deg
-                    .ok_or_else(|| {
-                        bad(
-                            p,
-                            "trajectory.amplitude_deg",
-                            "missing",
-                            "a rotation needs amplitude_deg",
-                        )
-                    })?
-                    .to_radians()
-            };
+            let (axis, amplitude) = axis_and_amplitude(p, t)?;
             let frequency = positive(p, "trajectory.frequency_hz", t.frequency_hz.unwrap_or(0.0))?;
             Ok(Trajectory::AxisSine {
                 axis,
@@ -381,13 +359,77 @@ fn trajectory(p: &Path, t: &file::TrajectorySection, duration: f64) -> Result<Tr
                 blend,
             })
         }
+        "step" => {
+            let (axis, amplitude) = axis_and_amplitude(p, t)?;
+            let start = t.start_s.unwrap_or(1.0);
+            if !(start.is_finite() && (0.0..duration).contains(&start)) {
+                return Err(bad(
+                    p,
+                    "trajectory.start_s",
+                    start,
+                    "must lie within the run",
+                ));
+            }
+            let rise = positive(p, "trajectory.rise_s", t.rise_s.unwrap_or(0.5))?;
+            Ok(Trajectory::Step {
+                axis,
+                amplitude,
+                start,
+                rise,
+            })
+        }
         other => Err(bad(
             p,
             "trajectory.kind",
             format!("{other:?}"),
-            "expected \"table2-circle\" or \"axis-sine\"",
+            "expected \"table2-circle\", \"axis-sine\" or \"step\"",
         )),
     }
+}
+
+/// The axis and the amplitude (SI) of a single-axis trajectory.
+fn axis_and_amplitude(p: &Path, t: &file::TrajectorySection) -> Result<(usize, f64)> {
+    let name = t.axis.as_deref().ok_or_else(|| {
+        bad(
+            p,
+            "trajectory.axis",
+            "missing",
+            "a single-axis trajectory needs an axis",
+        )
+    })?;
+    let axis = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+        .iter()
+        .position(|a| *a == name)
+        .ok_or_else(|| {
+            bad(
+                p,
+                "trajectory.axis",
+                format!("{name:?}"),
+                "expected surge, sway, heave, roll, pitch or yaw",
+            )
+        })?;
+    let amplitude = if axis < 3 {
+        t.amplitude_mm.ok_or_else(|| {
+            bad(
+                p,
+                "trajectory.amplitude_mm",
+                "missing",
+                "a translation needs amplitude_mm",
+            )
+        })? * 1e-3
+    } else {
+        t.amplitude_deg
+            .ok_or_else(|| {
+                bad(
+                    p,
+                    "trajectory.amplitude_deg",
+                    "missing",
+                    "a rotation needs amplitude_deg",
+                )
+            })?
+            .to_radians()
+    };
+    Ok((axis, amplitude))
 }
 
 /// Samples the trajectory every 10 ms: every pose reachable, accelerations

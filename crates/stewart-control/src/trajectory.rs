@@ -38,6 +38,19 @@ pub enum Trajectory {
         /// Blend-in time from rest [s].
         blend: f64,
     },
+    /// A step of `amplitude` on one axis starting at `start`, shaped by the
+    /// degree-9 smoothstep over `rise` seconds: jerk (and snap) bounded, the
+    /// first four derivatives zero at both ends.
+    Step {
+        /// Axis index into `[x, y, z, roll, pitch, yaw]`.
+        axis: usize,
+        /// Step size [m] or [rad].
+        amplitude: f64,
+        /// Start time [s].
+        start: f64,
+        /// Rise time [s].
+        rise: f64,
+    },
     /// One axis `amplitude sin(2π frequency t)`, blended in from rest.
     AxisSine {
         /// Axis index into `[x, y, z, roll, pitch, yaw]`.
@@ -98,6 +111,16 @@ impl Trajectory {
                 let w = blend(t, b);
                 let z = Jet::constant(heave_base) + bump * bump * w * heave;
                 [cos * w * radius, sin * w * radius, z, zero, zero, zero]
+            }
+            Trajectory::Step {
+                axis,
+                amplitude,
+                start,
+                rise,
+            } => {
+                let mut o = [zero; 6];
+                o[axis] = blend(t - Jet::constant(start), rise) * amplitude;
+                o
             }
             Trajectory::AxisSine {
                 axis,
@@ -201,6 +224,30 @@ mod tests {
             let q = stewart_model::kinematics::leg_lengths(&g, &traj.pose(&g, t));
             assert!((traj.reference(&g, t).leg[0] - q).amax() < 1e-14);
         }
+    }
+
+    #[test]
+    fn step_is_smooth_and_reaches_its_amplitude() {
+        let g = rig();
+        let step = Trajectory::Step {
+            axis: 2,
+            amplitude: 0.03,
+            start: 1.0,
+            rise: 0.5,
+        };
+        let before = step.offset(Jet::time(0.9));
+        let after = step.offset(Jet::time(1.6));
+        assert_eq!(before[2].value(), 0.0);
+        assert!((after[2].value() - 0.03).abs() < 1e-15);
+        for k in 1..5 {
+            assert!(after[2].derivative(k).abs() < 1e-12 && before[2].derivative(k).abs() < 1e-12);
+        }
+        let mid = step.reference(&g, 1.25);
+        assert!(
+            mid.leg[1].amax() > 0.05,
+            "moving at mid-rise: {}",
+            mid.leg[1]
+        );
     }
 
     #[test]

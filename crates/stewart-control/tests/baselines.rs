@@ -20,6 +20,10 @@ use stewart_sim::sensor::SensorSettings;
 
 const NEWTONS_PER_VOLT: f64 = 1000.0;
 
+/// Controller deadline in these simulated runs [s]: long, so a loaded CI
+/// machine's scheduling is no fault; the deadline test sleeps past it.
+const TEST_DEADLINE: f64 = 0.25;
+
 fn rig() -> Geometry {
     stewart_model::urdf::load(Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -98,7 +102,7 @@ fn run_circle(controller: &mut dyn Controller) -> (f64, f64, RunOutcome) {
         &|t| traj.reference(&g, t),
         &LoopConfig {
             duration: 60.0,
-            deadline: None,
+            deadline: Some(TEST_DEADLINE),
         },
         &AtomicBool::new(false),
         &mut obs,

@@ -21,6 +21,10 @@ use stewart_sim::sensor::{SensorFault, SensorSettings};
 
 const NEWTONS_PER_VOLT: f64 = 1000.0;
 
+/// Controller deadline in these simulated runs [s]: long, so a loaded CI
+/// machine's scheduling is no fault; the deadline test sleeps past it.
+const TEST_DEADLINE: f64 = 0.25;
+
 fn rig() -> Geometry {
     stewart_model::urdf::load(Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -82,7 +86,7 @@ impl Controller for LegPd {
                 };
             }
             Some((t, "slow")) if sample.time >= t => {
-                std::thread::sleep(std::time::Duration::from_millis(3))
+                std::thread::sleep(std::time::Duration::from_millis(300))
             }
             _ => {}
         }
@@ -141,7 +145,7 @@ fn run_and_check(
         reference,
         &LoopConfig {
             duration: 3.0,
-            deadline: None,
+            deadline: Some(TEST_DEADLINE),
         },
         stop,
         observer,
@@ -259,7 +263,7 @@ fn controller_missing_its_deadline_parks_the_platform() {
     expect_fault(
         &report,
         None,
-        |r| matches!(r, FaultReason::DeadlineMissed { took, deadline } if *took > 2e-3 && *deadline == 1e-3),
+        |r| matches!(r, FaultReason::DeadlineMissed { took, deadline } if *took > 0.3 && *deadline == TEST_DEADLINE),
     );
     assert!(report.overruns >= 1);
     assert_parked(&g, &rig);
@@ -412,7 +416,7 @@ fn run_with_sensor_fault(fault: SensorFault) -> (RunReport, Geometry) {
         &heave(&g, 0.03),
         &LoopConfig {
             duration: 3.0,
-            deadline: None,
+            deadline: Some(TEST_DEADLINE),
         },
         &AtomicBool::new(false),
         &mut observer,
@@ -601,7 +605,7 @@ fn controller_panic_parks_the_rapier_plant_too() {
         &heave(&g, 0.02),
         &LoopConfig {
             duration: 1.0,
-            deadline: None,
+            deadline: Some(TEST_DEADLINE),
         },
         &AtomicBool::new(false),
         &mut NoObserver,
