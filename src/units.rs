@@ -23,18 +23,24 @@ pub fn parse_list<const N: usize>(option: &str, text: &str) -> Result<[f64; N]> 
     Ok(out)
 }
 
-/// A pose offset `x,y,z,roll,pitch,yaw` in [mm] and [deg] relative to `neutral`
-/// (x surge, y sway, z heave; `R = Rz(yaw)·Ry(pitch)·Rx(roll)`).
-pub fn pose_from_mm_deg(neutral: &Pose, c: &[f64; 6]) -> Pose {
-    let offset = Vector6::new(
+/// Six values given as three in [mm]-based units and three in [deg]-based
+/// units, in SI: the first three × 1e-3, the last three in radians (poses,
+/// twists and their rates alike).
+pub fn si_from_mm_deg(c: &[f64; 6]) -> Vector6<f64> {
+    Vector6::new(
         c[0] * 1e-3,
         c[1] * 1e-3,
         c[2] * 1e-3,
         c[3].to_radians(),
         c[4].to_radians(),
         c[5].to_radians(),
-    );
-    neutral.offset_by(&offset)
+    )
+}
+
+/// A pose offset `x,y,z,roll,pitch,yaw` in [mm] and [deg] relative to `neutral`
+/// (x surge, y sway, z heave; `R = Rz(yaw)·Ry(pitch)·Rx(roll)`).
+pub fn pose_from_mm_deg(neutral: &Pose, c: &[f64; 6]) -> Pose {
+    neutral.offset_by(&si_from_mm_deg(c))
 }
 
 /// The offset of `pose` from `neutral` as `[x, y, z]` [mm] and `[roll, pitch, yaw]` [deg].

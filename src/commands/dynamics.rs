@@ -3,14 +3,13 @@
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
-use nalgebra::Vector6;
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::inertia::MassProperties;
 use stewart_model::pose::Twist;
 use stewart_model::workspace::check_reachable;
 
 use crate::model::ModelArg;
-use crate::units::{parse_list, pose_from_mm_deg};
+use crate::units::{parse_list, pose_from_mm_deg, si_from_mm_deg};
 
 /// Flags of `stewart dynamics`.
 #[derive(Debug, clap::Args)]
@@ -38,17 +37,6 @@ pub struct Args {
     pub json: bool,
 }
 
-fn twist_from_mm_deg(c: &[f64; 6]) -> Vector6<f64> {
-    Vector6::new(
-        c[0] * 1e-3,
-        c[1] * 1e-3,
-        c[2] * 1e-3,
-        c[3].to_radians(),
-        c[4].to_radians(),
-        c[5].to_radians(),
-    )
-}
-
 /// Runs the command.
 pub fn run(args: &Args) -> Result<ExitCode> {
     let geometry = args.model.load()?;
@@ -57,11 +45,11 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         &parse_list::<6>("--pose", &args.pose)?,
     );
     check_reachable(&geometry, &pose).with_context(|| format!("--pose {}", args.pose))?;
-    let twist = Twist::from_vector(&twist_from_mm_deg(&parse_list::<6>(
+    let twist = Twist::from_vector(&si_from_mm_deg(&parse_list::<6>(
         "--velocity",
         &args.velocity,
     )?));
-    let twist_rate = twist_from_mm_deg(&parse_list::<6>("--acceleration", &args.acceleration)?);
+    let twist_rate = si_from_mm_deg(&parse_list::<6>("--acceleration", &args.acceleration)?);
     let mut model = RigidBodyModel::new(geometry);
     if let Some(mass) = args.payload_kg {
         if !(mass.is_finite() && mass >= 0.0) {

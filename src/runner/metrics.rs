@@ -76,17 +76,7 @@ impl Metrics {
             for (i, errors) in leg_errors.iter_mut().enumerate() {
                 errors.push(r.leg[0][i] - t.legs.length[i]);
             }
-            let p = (t.pose.position - desired.position) * 1e3;
-            let (roll, pitch, yaw) =
-                (t.pose.orientation * desired.orientation.inverse()).euler_angles();
-            let e = [
-                p.x,
-                p.y,
-                p.z,
-                roll.to_degrees(),
-                pitch.to_degrees(),
-                yaw.to_degrees(),
-            ];
+            let e = crate::units::pose_to_mm_deg(&desired, &t.pose);
             for (errors, value) in dof_errors.iter_mut().zip(e) {
                 errors.push(value);
             }

@@ -26,8 +26,10 @@ use stewart_sim::sensor::SensorSettings;
 use crate::scenario::{ControllerKind, MechanicsKind, Scenario};
 pub use metrics::Metrics;
 
-/// Controller deadline on simulated rigs [s].
-const SIMULATION_DEADLINE: f64 = 0.02;
+/// Controller deadline on simulated rigs [s]: long enough that a CI machine
+/// running many simulations at once never trips it (a 20 ms deadline did),
+/// short enough to catch a hung controller.
+const SIMULATION_DEADLINE: f64 = 1.0;
 
 /// Shows progress on a terminal and counts periods for the progress bar.
 struct Progress {

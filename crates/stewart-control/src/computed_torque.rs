@@ -81,10 +81,6 @@ impl Controller for ComputedTorque {
     }
 
     fn signals(&self) -> Signals {
-        let mut s = Signals::default();
-        for i in 0..6 {
-            s.push(format!("leg{}/error_m", i + 1), self.last_error[i]);
-        }
-        s
+        crate::pid::leg_error_signals(&self.last_error)
     }
 }

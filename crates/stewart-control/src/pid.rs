@@ -8,6 +8,15 @@ use stewart_rig::sample::{SensorSample, ValveCommand};
 
 use crate::estimator::PoseEstimator;
 
+/// The per-leg errors `q_d − q` [m] as signals `leg{i}/error_m`.
+pub(crate) fn leg_error_signals(errors: &Vector6<f64>) -> Signals {
+    let mut s = Signals::default();
+    for (i, e) in errors.iter().enumerate() {
+        s.push(format!("leg{}/error_m", i + 1), *e);
+    }
+    s
+}
+
 /// Gains of [`LegPid`], the same on every leg.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PidGains {
@@ -102,10 +111,6 @@ impl Controller for LegPid {
     }
 
     fn signals(&self) -> Signals {
-        let mut s = Signals::default();
-        for i in 0..6 {
-            s.push(format!("leg{}/error_m", i + 1), self.last_error[i]);
-        }
-        s
+        leg_error_signals(&self.last_error)
     }
 }

@@ -22,7 +22,7 @@ const NEWTONS_PER_VOLT: f64 = 1000.0;
 
 /// Controller deadline in these simulated runs [s]: long, so a loaded CI
 /// machine's scheduling is no fault; the deadline test sleeps past it.
-const TEST_DEADLINE: f64 = 0.25;
+const TEST_DEADLINE: f64 = 1.0;
 
 fn rig() -> Geometry {
     stewart_model::urdf::load(Path::new(concat!(

@@ -23,7 +23,7 @@ const NEWTONS_PER_VOLT: f64 = 1000.0;
 
 /// Controller deadline in these simulated runs [s]: long, so a loaded CI
 /// machine's scheduling is no fault; the deadline test sleeps past it.
-const TEST_DEADLINE: f64 = 0.25;
+const TEST_DEADLINE: f64 = 1.0;
 
 fn rig() -> Geometry {
     stewart_model::urdf::load(Path::new(concat!(
@@ -86,7 +86,7 @@ impl Controller for LegPd {
                 };
             }
             Some((t, "slow")) if sample.time >= t => {
-                std::thread::sleep(std::time::Duration::from_millis(300))
+                std::thread::sleep(std::time::Duration::from_millis(1200))
             }
             _ => {}
         }
@@ -263,7 +263,7 @@ fn controller_missing_its_deadline_parks_the_platform() {
     expect_fault(
         &report,
         None,
-        |r| matches!(r, FaultReason::DeadlineMissed { took, deadline } if *took > 0.3 && *deadline == TEST_DEADLINE),
+        |r| matches!(r, FaultReason::DeadlineMissed { took, deadline } if *took > 1.2 && *deadline == TEST_DEADLINE),
     );
     assert!(report.overruns >= 1);
     assert_parked(&g, &rig);
