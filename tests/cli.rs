@@ -383,6 +383,11 @@ fn bad_scenarios_are_rejected_before_running_naming_file_field_and_value() {
             "beyond the supervisor's 0.3 m/s",
         ),
         (
+            "bad-inertia",
+            SHORT_SINE.replace("[controller]", "[payload]\nmass_kg = 100.0\ninertia_kg_m2 = [1.0, 1.0, 5.0, 0.0, 0.0, 0.0]\n[controller]"),
+            "field `payload.inertia_kg_m2`",
+        ),
+        (
             "missing",
             SHORT_SINE.replace("[controller]\nkind = \"pid\"\n", "[controller]\n"),
             "missing field `kind`",

@@ -16,7 +16,7 @@
 //! | `saturation_time_s` | time with any valve command saturated |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
-//! | `criteria` | per criterion: `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `settling_time_s`, `no_supervisor_fault` or `supervisor_fault_expected`), `limit`, `value`, `pass` |
+//! | `criteria` | per criterion: `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `no_supervisor_fault` or `supervisor_fault_expected`), `limit`, `value`, `pass` |
 //! | `pass` | every criterion passed |
 
 use std::io::Write;
@@ -138,6 +138,27 @@ impl Metrics {
                 limit * 1e3,
                 worst_max * 1e3,
                 worst_max <= limit,
+            ));
+        }
+        let worst_dof = |axes: std::ops::Range<usize>| {
+            axes.map(|i| stats(&dof_errors[i]).0).fold(0.0, f64::max)
+        };
+        if let Some(limit) = c.rms_translation_error {
+            let value = worst_dof(0..3) * 1e-3;
+            criteria.push((
+                "rms_translation_error_mm",
+                limit * 1e3,
+                value * 1e3,
+                value <= limit,
+            ));
+        }
+        if let Some(limit) = c.rms_rotation_error {
+            let value = worst_dof(3..6).to_radians();
+            criteria.push((
+                "rms_rotation_error_deg",
+                limit.to_degrees(),
+                value.to_degrees(),
+                value <= limit,
             ));
         }
         if let Some((limit, time)) = settling {

@@ -74,6 +74,13 @@ fn default_period() -> f64 {
 pub struct PayloadSection {
     /// True payload mass [kg] (the model's payload scaled to it).
     pub mass_kg: f64,
+    /// Centre of mass in the platform frame [mm]; the model's if absent.
+    #[serde(default)]
+    pub com_mm: Option<[f64; 3]>,
+    /// Inertia about the centre of mass, platform axes, `[Ixx, Iyy, Izz,
+    /// Ixy, Ixz, Iyz]` [kg·m²]; the model's scaled to the mass if absent.
+    #[serde(default)]
+    pub inertia_kg_m2: Option<[f64; 6]>,
     /// Whether the controller's nominal model includes the payload.
     #[serde(default)]
     pub known_to_controller: bool,
@@ -156,13 +163,16 @@ pub struct SensorSection {
 pub struct FaultSection {
     /// When [s].
     pub at_s: f64,
-    /// `"sensor-freeze"` or `"sensor-offset"`.
+    /// `"sensor-freeze"`, `"sensor-offset"` or `"sensor-dropout"`.
     pub kind: String,
     /// Leg number 1…6.
     pub leg: usize,
     /// Offset [mm] (sensor-offset).
     #[serde(default)]
     pub offset_mm: Option<f64>,
+    /// Samples lost (sensor-dropout).
+    #[serde(default)]
+    pub samples: Option<usize>,
 }
 
 /// `[criteria]`.
@@ -178,6 +188,14 @@ pub struct CriteriaSection {
     /// Start of the evaluation window [s]. Default 0.
     #[serde(default)]
     pub window_start_s: Option<f64>,
+    /// Largest RMS error of the platform's translations over the window [mm]
+    /// (worst of surge, sway, heave).
+    #[serde(default)]
+    pub rms_translation_error_mm: Option<f64>,
+    /// Largest RMS error of the platform's rotations over the window [deg]
+    /// (worst of roll, pitch, yaw).
+    #[serde(default)]
+    pub rms_rotation_error_deg: Option<f64>,
     /// Largest settling time after a step [s]: from the step's end until
     /// every leg stays within `settling_band_mm` of the reference.
     #[serde(default)]

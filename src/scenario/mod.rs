@@ -64,6 +64,10 @@ pub struct Criteria {
     pub expect_supervisor_fault: bool,
     /// Largest settling time after the step's end [s], with its band [m].
     pub settling: Option<(f64, f64)>,
+    /// Largest RMS translation error of the platform over the window [m].
+    pub rms_translation_error: Option<f64>,
+    /// Largest RMS rotation error of the platform over the window [rad].
+    pub rms_rotation_error: Option<f64>,
 }
 
 /// A checked scenario in SI units.
@@ -185,6 +189,36 @@ impl Scenario {
             };
             geometry.payload.mass = mass;
             geometry.payload.inertia_at_com *= scale;
+            if let Some(com) = payload.com_mm {
+                if com.iter().any(|v| !v.is_finite() || v.abs() > 2000.0) {
+                    return Err(bad(
+                        p,
+                        "payload.com_mm",
+                        format!("{com:?}"),
+                        "must be finite and within ±2000 mm",
+                    ));
+                }
+                geometry.payload.center_of_mass = nalgebra::Vector3::from(com) * 1e-3;
+            }
+            if let Some(i) = payload.inertia_kg_m2 {
+                let [ixx, iyy, izz, ixy, ixz, iyz] = i;
+                let tensor = nalgebra::Matrix3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz);
+                let eig = tensor.symmetric_eigenvalues();
+                let (a, b, c) = (eig[0], eig[1], eig[2]);
+                if eig.iter().any(|e| !e.is_finite() || *e <= 0.0)
+                    || a + b < c
+                    || a + c < b
+                    || b + c < a
+                {
+                    return Err(bad(
+                        p,
+                        "payload.inertia_kg_m2",
+                        format!("{i:?}"),
+                        "not a physical inertia tensor",
+                    ));
+                }
+                geometry.payload.inertia_at_com = tensor;
+            }
             payload_known = payload.known_to_controller;
         }
         let trajectory = trajectory(p, &raw.trajectory, duration)?;
@@ -249,6 +283,17 @@ impl Scenario {
             let leg = f.leg - 1;
             let fault = match f.kind.as_str() {
                 "sensor-freeze" => stewart_sim::sensor::SensorFault::Freeze { leg },
+                "sensor-dropout" => {
+                    let samples = f.samples.ok_or_else(|| {
+                        bad(
+                            p,
+                            &field("samples"),
+                            "missing",
+                            "sensor-dropout needs samples",
+                        )
+                    })?;
+                    stewart_sim::sensor::SensorFault::Dropout { leg, samples }
+                }
                 "sensor-offset" => {
                     let mm = f.offset_mm.ok_or_else(|| {
                         bad(
@@ -268,7 +313,7 @@ impl Scenario {
                         p,
                         &field("kind"),
                         format!("{other:?}"),
-                        "expected \"sensor-freeze\" or \"sensor-offset\"",
+                        "expected \"sensor-freeze\", \"sensor-offset\" or \"sensor-dropout\"",
                     ));
                 }
             };
@@ -291,6 +336,14 @@ impl Scenario {
             window_start: c.and_then(|c| c.window_start_s).unwrap_or(0.0),
             no_supervisor_fault: c.and_then(|c| c.no_supervisor_fault).unwrap_or(true),
             expect_supervisor_fault: c.and_then(|c| c.expect_supervisor_fault).unwrap_or(false),
+            rms_translation_error: mm(
+                c.and_then(|c| c.rms_translation_error_mm),
+                "criteria.rms_translation_error_mm",
+            )?,
+            rms_rotation_error: c
+                .and_then(|c| c.rms_rotation_error_deg)
+                .map(|v| positive(p, "criteria.rms_rotation_error_deg", v).map(f64::to_radians))
+                .transpose()?,
             settling: match c.and_then(|c| c.settling_time_s) {
                 None => None,
                 Some(limit) => Some((

@@ -114,6 +114,14 @@ pub enum SensorFault {
         /// Offset [m].
         offset: f64,
     },
+    /// The next `samples` samples of the channel are lost: the previous
+    /// reading repeats and the sample is flagged dropped.
+    Dropout {
+        /// Leg index 0…5.
+        leg: usize,
+        /// Samples lost.
+        samples: usize,
+    },
 }
 
 /// The sensor chain: transducer → noise → delay → 12-bit A/D → dropout.
@@ -206,16 +214,24 @@ impl LegSensors {
             out.rate[i] =
                 counts_to_volts(volts_to_counts(rate_volts)) / FULL_SCALE_VOLTS * s.rate_full_scale;
         }
-        for fault in &self.faults {
-            match *fault {
-                SensorFault::Freeze { leg } => {
-                    if let Some(last) = self.last {
-                        out.length[leg] = last.length[leg];
-                        out.rate[leg] = last.rate[leg];
-                        out.length_counts[leg] = last.length_counts[leg];
+        for fault in &mut self.faults {
+            let repeat = |out: &mut LegSample, leg: usize| {
+                if let Some(last) = self.last {
+                    out.length[leg] = last.length[leg];
+                    out.rate[leg] = last.rate[leg];
+                    out.length_counts[leg] = last.length_counts[leg];
+                }
+            };
+            match fault {
+                SensorFault::Freeze { leg } => repeat(&mut out, *leg),
+                SensorFault::Offset { leg, offset } => out.length[*leg] += *offset,
+                SensorFault::Dropout { leg, samples } => {
+                    if *samples > 0 {
+                        repeat(&mut out, *leg);
+                        out.dropped[*leg] = true;
+                        *samples -= 1;
                     }
                 }
-                SensorFault::Offset { leg, offset } => out.length[leg] += offset,
             }
         }
         self.last = Some(out);
@@ -253,6 +269,21 @@ mod tests {
         }
         assert_eq!(volts_to_counts(-20.0), 0);
         assert_eq!(volts_to_counts(20.0), 4095);
+    }
+
+    #[test]
+    fn injected_dropout_lasts_its_samples() {
+        let settings = SensorSettings {
+            noise_volts: 0.0,
+            ..SensorSettings::for_stroke(0.5, 0.75)
+        };
+        let mut s = LegSensors::new(settings).unwrap();
+        s.sample(&motion(0.6, 0.0));
+        s.inject(SensorFault::Dropout { leg: 2, samples: 3 });
+        let flags: Vec<bool> = (0..5)
+            .map(|k| s.sample(&motion(0.6 + 0.001 * k as f64, 0.0)).dropped[2])
+            .collect();
+        assert_eq!(flags, [true, true, true, false, false]);
     }
 
     #[test]
