@@ -219,12 +219,13 @@ fn healthy_run_completes_then_parks() {
     assert_parked(&g, &rig);
 }
 
-#[test]
-fn controller_panic_parks_the_platform() {
+/// Runs the PD controller made to fail with `failure` from `at` [s] on a
+/// 20 mm heave; the run must park the rig with no leg near an end stop.
+fn failing_controller_run(at: f64, failure: &'static str) -> RunReport {
     let g = rig();
     let mut rig = supervised(&g);
     let mut c = LegPd {
-        fail_at: Some((0.5, "panic")),
+        fail_at: Some((at, failure)),
         ..LegPd::new(&g)
     };
     let report = run_and_check(
@@ -235,58 +236,36 @@ fn controller_panic_parks_the_platform() {
         &AtomicBool::new(false),
         &mut NoObserver,
     );
+    assert!(report.parking_periods > 100);
+    assert_parked(&g, &rig);
+    report
+}
+
+#[test]
+fn controller_panic_parks_the_platform() {
+    let report = failing_controller_run(0.5, "panic");
     expect_fault(
         &report,
         None,
         |r| matches!(r, FaultReason::ControllerPanicked(m) if m.contains("controller bug")),
     );
-    assert!(report.parking_periods > 100);
-    assert_parked(&g, &rig);
 }
 
 #[test]
 fn controller_missing_its_deadline_parks_the_platform() {
-    let g = rig();
-    let mut rig = supervised(&g);
-    let mut c = LegPd {
-        fail_at: Some((0.4, "slow")),
-        ..LegPd::new(&g)
-    };
-    let report = run_and_check(
-        &g,
-        &mut rig,
-        &mut c,
-        &heave(&g, 0.02),
-        &AtomicBool::new(false),
-        &mut NoObserver,
-    );
+    let report = failing_controller_run(0.4, "slow");
     expect_fault(
         &report,
         None,
         |r| matches!(r, FaultReason::DeadlineMissed { took, deadline } if *took > 1.2 && *deadline == TEST_DEADLINE),
     );
     assert!(report.overruns >= 1);
-    assert_parked(&g, &rig);
 }
 
 #[test]
 fn nan_command_parks_the_platform() {
-    let g = rig();
-    let mut rig = supervised(&g);
-    let mut c = LegPd {
-        fail_at: Some((0.7, "nan")),
-        ..LegPd::new(&g)
-    };
-    let report = run_and_check(
-        &g,
-        &mut rig,
-        &mut c,
-        &heave(&g, 0.02),
-        &AtomicBool::new(false),
-        &mut NoObserver,
-    );
+    let report = failing_controller_run(0.7, "nan");
     expect_fault(&report, Some(1), |r| *r == FaultReason::CommandNotFinite);
-    assert_parked(&g, &rig);
 }
 
 /// Heave rising at `speed` [m/s] from neutral, without end.
