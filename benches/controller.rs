@@ -34,13 +34,7 @@ fn controllers(c: &mut Criterion) {
         deflection_rate: Some(Vector6::zeros()),
     };
     let theta = InertialParameters::from_geometry(&g).theta;
-    let initial = Estimates {
-        rigid_body: theta,
-        stiffness: Vector6::repeat(2.8e7),
-        stiffness_control: Vector6::repeat(2.8e7),
-        actuator_inertia: Vector6::repeat(20.0),
-        actuator_damping: Vector6::repeat(4000.0),
-    };
+    let initial = Estimates::uniform(theta, 2.8e7, 20.0, 4000.0);
     let mut adaptive =
         AdaptiveBackstepping::new(g.clone(), AdaptiveGains::default(), initial, &theta, 1000.0);
     let mut time = t;

@@ -8,7 +8,6 @@ use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use nalgebra::Vector6;
 use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
 use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
 use stewart_control::pid::{LegPid, PidGains};
@@ -123,14 +122,12 @@ fn run_on<M: Mechanics>(
         )),
         ControllerKind::AdaptiveBackstepping => {
             let actuator = PaperActuatorParameters::default();
-            let k0 = Vector6::repeat(actuator.stiffness * scenario.stiffness_estimate_factor);
-            let initial = Estimates {
-                rigid_body: nominal.parameters().theta,
-                stiffness: k0,
-                stiffness_control: k0,
-                actuator_inertia: Vector6::repeat(actuator.inertia),
-                actuator_damping: Vector6::repeat(actuator.damping),
-            };
+            let initial = Estimates::uniform(
+                nominal.parameters().theta,
+                actuator.stiffness * scenario.stiffness_estimate_factor,
+                actuator.inertia,
+                actuator.damping,
+            );
             // Adaptation rates scale with the rig's rated parameters (its model
             // file's own payload), not with the scenario's true one.
             let rated = InertialParameters::from_geometry(&scenario.rated_geometry).theta;

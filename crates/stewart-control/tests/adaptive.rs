@@ -12,7 +12,6 @@
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
-use nalgebra::Vector6;
 use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
 use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
 use stewart_control::pid::{LegPid, PidGains};
@@ -135,13 +134,13 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer) -> Flight
 fn adaptive_backstepping_beats_both_baselines_on_table2() {
     let g = rig();
     let empty = without_payload(&g);
-    let initial = Estimates {
-        rigid_body: InertialParameters::from_geometry(&empty).theta,
-        stiffness: Vector6::repeat(0.7 * NOMINAL_STIFFNESS),
-        stiffness_control: Vector6::repeat(0.7 * NOMINAL_STIFFNESS),
-        actuator_inertia: Vector6::repeat(PaperActuatorParameters::default().inertia),
-        actuator_damping: Vector6::repeat(PaperActuatorParameters::default().damping),
-    };
+    let actuator = PaperActuatorParameters::default();
+    let initial = Estimates::uniform(
+        InertialParameters::from_geometry(&empty).theta,
+        0.7 * NOMINAL_STIFFNESS,
+        actuator.inertia,
+        actuator.damping,
+    );
     let gains = AdaptiveGains::default();
     let rated = InertialParameters::from_geometry(&g).theta;
     let mut adaptive =

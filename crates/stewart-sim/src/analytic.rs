@@ -6,7 +6,7 @@ use nalgebra::{Matrix6, UnitQuaternion, Vector3, Vector6};
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::inertia::MassProperties;
-use stewart_model::kinematics::{leg_jacobian, leg_lengths};
+use stewart_model::kinematics::leg_lengths;
 use stewart_model::pose::{Pose, Twist};
 
 use crate::error::SimError;
@@ -113,8 +113,8 @@ impl Mechanics for AnalyticMechanics {
                 .model
                 .task_space_terms(&self.pose, &self.twist)
                 .map_err(singular)?;
-            let jacobian = leg_jacobian(self.model.geometry(), &self.pose);
-            let q = leg_lengths(self.model.geometry(), &self.pose);
+            // The model's own Jacobian and lengths at this pose.
+            let (jacobian, q) = (terms.jacobian, terms.leg_lengths);
             let w = self.twist.to_vector();
             let lhs = terms.mass
                 + jacobian.transpose()

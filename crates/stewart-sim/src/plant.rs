@@ -121,6 +121,12 @@ impl<M: Mechanics> PaperPlant<M> {
         self.sensors.sample(&legs)
     }
 
+    /// What the A/D reads of `truth`, a [`PaperPlant::truth`] taken this period
+    /// (saves computing the legs twice when both are needed).
+    pub fn sample_of(&mut self, truth: &PlantTruth) -> LegSample {
+        self.sensors.sample(&truth.legs)
+    }
+
     /// The full simulated state (recorder and tests only).
     pub fn truth(&self) -> PlantTruth {
         let legs = self.mechanics.legs();

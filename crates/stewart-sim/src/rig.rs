@@ -126,7 +126,7 @@ impl<M: Mechanics> Rig for SimRig<M> {
             &[Lifecycle::Inactive, Lifecycle::Active, Lifecycle::Parking],
         )?;
         let truth = self.plant.truth();
-        let s = self.plant.sample();
+        let s = self.plant.sample_of(&truth);
         Ok(SensorSample {
             time: truth.time,
             leg_length: s.length,

@@ -49,6 +49,26 @@ pub struct Estimates {
     pub actuator_damping: Vector6<f64>,
 }
 
+impl Estimates {
+    /// Estimates with rigid-body parameters `rigid_body` and the same
+    /// stiffness [N/m], actuator inertia [kg] and damping [N·s/m] on every leg
+    /// (both stiffness estimates start equal).
+    pub fn uniform(
+        rigid_body: Theta,
+        stiffness: f64,
+        actuator_inertia: f64,
+        actuator_damping: f64,
+    ) -> Self {
+        Self {
+            rigid_body,
+            stiffness: Vector6::repeat(stiffness),
+            stiffness_control: Vector6::repeat(stiffness),
+            actuator_inertia: Vector6::repeat(actuator_inertia),
+            actuator_damping: Vector6::repeat(actuator_damping),
+        }
+    }
+}
+
 /// The adaptive backstepping controller (see [the module](super)).
 pub struct AdaptiveBackstepping {
     gains: AdaptiveGains,

@@ -23,16 +23,19 @@ pub struct AdaptiveGains {
     /// Weight `c` of `½ c ‖z̃1‖²` in `V2` [N/m]: makes the stages' units
     /// agree. Default 4e7, the nominal leg stiffness.
     pub stage_weight: f64,
-    /// `Γ_r`, rigid-body parameter adaptation (6a), scaled per parameter by
-    /// `parameter_scale²`. Default 2e3.
+    /// `γ_r` of `Γ_r = γ_r·diag(θ_rated²)`, rigid-body parameter adaptation
+    /// (6a): `θ̂̇_i = −γ_r θ_rated,i² (Y_dᵀ s)_i`, so one figure tunes
+    /// parameters of different units [1/(N·m) per unit² of θ_i]. Default 0.02.
     pub gamma_r: f64,
-    /// `Γ_k`, stiffness adaptation (6b) [N²/(m³·s)·…]. Default 1e15.
+    /// `Γ_k`, stiffness adaptation (6b), `k̂̇ = Proj(Γ_k z1 s)` [N/m³].
+    /// Default 1e13.
     pub gamma_k: f64,
-    /// Adaptation of the third stage's stiffness estimate. Default 1e15.
+    /// Adaptation of the third stage's stiffness estimate,
+    /// `K̂₂̇ = Proj(−γ z1 z̃2)` [N/m³]. Default 1e13.
     pub gamma_k2: f64,
-    /// Adaptation of `Ĵm`. Default 1e-2.
+    /// Adaptation of `Ĵm`, `Ĵṁ = Proj(−γ (q̈ + ż2d) z̃2)` [kg·s²/m²]. Default 1e-2.
     pub gamma_j: f64,
-    /// Adaptation of `B̂m`. Default 1.
+    /// Adaptation of `B̂m`, `B̂ṁ = −γ q̇m z̃2` [kg/m²]. Default 1.
     pub gamma_b: f64,
     /// Lower bound of every stiffness estimate [N/m]. Default 1.5e7.
     pub stiffness_lower_bound: f64,

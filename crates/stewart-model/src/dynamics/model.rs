@@ -25,6 +25,10 @@ pub struct TaskSpaceTerms<T: RealField + Copy> {
     pub coriolis: Matrix6<T>,
     /// Gravity wrench `G_x` [N, N·m].
     pub gravity: Vector6<T>,
+    /// Leg Jacobian `J` at the pose, `q̇ = J w`.
+    pub jacobian: Matrix6<T>,
+    /// Leg lengths at the pose [m].
+    pub leg_lengths: Vector6<T>,
 }
 
 /// Model terms in leg space: `M q̈ + C q̇ + G = f` (seed paper eq. 1a).
@@ -185,6 +189,8 @@ impl RigidBodyModel {
             mass,
             coriolis,
             gravity,
+            jacobian: motion.jacobian,
+            leg_lengths: Vector6::from_fn(|i, _| motion.legs[i].length),
         }
     }
 
