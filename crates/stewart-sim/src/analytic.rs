@@ -102,8 +102,9 @@ impl AnalyticMechanics {
 impl Mechanics for AnalyticMechanics {
     fn step(&mut self, drive: &LegDrive, dt: f64) -> Result<(), SimError> {
         let h = dt / self.settings.substeps as f64;
-        for _ in 0..self.settings.substeps {
-            // Linearly implicit in the spring: with q⁺ ≈ q + h J w⁺,
+        for j in 1..=self.settings.substeps {
+            // Linearly implicit in the spring: with q⁺ ≈ q + h J w⁺ and the
+            // anchor where it is at the substep's end,
             // (M_x + h² Jᵀ K J) w⁺ = M_x w + h (Jᵀ f(q) − C_x w − G_x).
             let singular = |source| SimError::Singular {
                 time_s: self.time,
@@ -118,13 +119,12 @@ impl Mechanics for AnalyticMechanics {
             let w = self.twist.to_vector();
             let lhs = terms.mass
                 + jacobian.transpose()
-                    * Matrix6::from_diagonal(&drive.stiffness)
-                    * jacobian
-                    * (h * h);
+                    * Matrix6::from_diagonal(&(drive.stiffness * (h * h)))
+                    * jacobian;
             let q_dot = jacobian * w;
             let stops = end_stop_forces(self.model.geometry(), &q, &q_dot);
             let rhs = terms.mass * w
-                + (jacobian.transpose() * (drive.forces_at(&q) + stops)
+                + (jacobian.transpose() * (drive.forces_at(&q, j as f64 * h) + stops)
                     - terms.coriolis * w
                     - terms.gravity)
                     * h;

@@ -19,18 +19,23 @@ pub struct LegMotion {
 }
 
 /// What drives the legs over one step: per leg the axial force
-/// `f = force + stiffness · (reference_length − q)` [N], positive extending,
-/// acting between barrel and rod. The spring part is integrated implicitly
-/// (stiff legs at tens of MN/m need that at a millisecond step); the rest is
-/// held over the step.
+/// `f = force + stiffness · (reference_length + reference_rate · t − q)` [N],
+/// `t` the time into the step, positive extending, acting between barrel
+/// and rod. The spring part is integrated implicitly (stiff legs at tens of
+/// MN/m need that at a millisecond step); the rest is held over the step.
+/// The moving anchor is the hydraulic leg's oil column, which the valve
+/// keeps filling while the leg moves: held still, it would take
+/// `K_h q̇ h` ≈ 4 kN out of the force at 0.16 m/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LegDrive {
     /// Force held over the step [N].
     pub force: Vector6<f64>,
     /// Spring stiffness [N/m]; zero for a pure force.
     pub stiffness: Vector6<f64>,
-    /// Length the spring pulls towards [m].
+    /// Length the spring pulls towards at the step's start [m].
     pub reference_length: Vector6<f64>,
+    /// Rate at which that length moves over the step [m/s].
+    pub reference_rate: Vector6<f64>,
 }
 
 impl LegDrive {
@@ -40,12 +45,29 @@ impl LegDrive {
             force,
             stiffness: Vector6::zeros(),
             reference_length: Vector6::zeros(),
+            reference_rate: Vector6::zeros(),
         }
     }
 
-    /// The axial forces [N] at leg lengths `q` [m].
-    pub fn forces_at(&self, q: &Vector6<f64>) -> Vector6<f64> {
-        self.force + self.stiffness.component_mul(&(self.reference_length - q))
+    /// A spring of `stiffness` [N/m] towards `reference_length` [m] plus
+    /// `force` [N].
+    pub fn spring(
+        force: Vector6<f64>,
+        stiffness: Vector6<f64>,
+        reference_length: Vector6<f64>,
+    ) -> Self {
+        Self {
+            force,
+            stiffness,
+            reference_length,
+            reference_rate: Vector6::zeros(),
+        }
+    }
+
+    /// The axial forces [N] at leg lengths `q` [m], `t` [s] into the step.
+    pub fn forces_at(&self, q: &Vector6<f64>, t: f64) -> Vector6<f64> {
+        let anchor = self.reference_length + self.reference_rate * t;
+        self.force + self.stiffness.component_mul(&(anchor - q))
     }
 }
 

@@ -103,11 +103,11 @@ impl<M: Mechanics> PaperPlant<M> {
                 what: format!("τ of leg {}", i + 1),
             });
         }
-        let drive = LegDrive {
-            force: Vector6::zeros(),
-            stiffness: Vector6::from_fn(|i, _| self.actuator.parameters()[i].stiffness),
-            reference_length: *self.actuator.position(),
-        };
+        let drive = LegDrive::spring(
+            Vector6::zeros(),
+            Vector6::from_fn(|i, _| self.actuator.parameters()[i].stiffness),
+            *self.actuator.position(),
+        );
         self.mechanics.step(&drive, self.period)?;
         self.actuator
             .step(tau, &self.mechanics.legs().length, self.period);

@@ -122,11 +122,11 @@ fn locked_actuators_hold_the_500_kg_payload_at_neutral_without_drift_for_60_s() 
         .unwrap();
     let q_eq = stewart_model::kinematics::leg_lengths(&g, &g.neutral_pose);
     let stiffness = PaperActuatorParameters::default().stiffness;
-    let drive = LegDrive {
-        force: Vector6::zeros(),
-        stiffness: Vector6::repeat(stiffness),
-        reference_length: q_eq + f_eq / stiffness,
-    };
+    let drive = LegDrive::spring(
+        Vector6::zeros(),
+        Vector6::repeat(stiffness),
+        q_eq + f_eq / stiffness,
+    );
     let mut rapier = RapierMechanics::new(&g, RapierSettings::default());
     let (mut worst, mut gap): (f64, f64) = (0.0, 0.0);
     let mut settled = None;
@@ -144,11 +144,11 @@ fn locked_actuators_hold_the_500_kg_payload_at_neutral_without_drift_for_60_s() 
         "60 s: worst offset from neutral {worst:.3e} m, drift after 1 s {drift:.3e} m, gap {gap:.3e} m"
     );
     // Static equilibrium: the springs' static deflection is f/K = 36 µm.
-    // Rapier's implicit motor is measured about 12% softer than K (the
-    // compliance modes ring 6% low), so the platform settles 0.12 × 36 µm
-    // ≈ 4 µm below neutral; 10 µm bounds that with margin, and is 1% of
-    // one A/D count's worth of stroke (55 µm).
-    assert!(worst <= 1e-5, "platform moved {worst} m from neutral");
+    // Rapier's joint solver leaves a standing error of about 0.3% of the
+    // leg forces (tests/hydraulics.rs), so the platform settles within
+    // 0.003 × 36 µm ≈ 0.1 µm of neutral (measured 0.24 µm); 1 µm bounds
+    // that, 2% of one A/D count's worth of stroke (55 µm).
+    assert!(worst <= 1e-6, "platform moved {worst} m from neutral");
     // No drift: once settled, it stays put to well under a micrometre.
     assert!(drift <= 1e-7, "drifted {drift} m between 1 s and 60 s");
     // Rapier's solver leaves a velocity jitter at rest, measured at about
@@ -190,11 +190,7 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
         for n in 0..400 {
             let legs = rapier.legs();
             let _ = legs;
-            let drive = LegDrive {
-                force: f_eq,
-                stiffness: Vector6::repeat(stiffness),
-                reference_length: q_eq,
-            };
+            let drive = LegDrive::spring(f_eq, Vector6::repeat(stiffness), q_eq);
             rapier.step(&drive, PERIOD).unwrap();
             let x = shape.dot(&(rapier.legs().length - q_eq));
             if previous.signum() != x.signum() {
@@ -213,8 +209,11 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
         println!(
             "mode {k}: m_eff {m_eff:.1} kg, predicted {predicted:.1} rad/s, measured {measured:.1} rad/s"
         );
+        // Measured within 0.5%: the modes couple weakly through the legs'
+        // own rotation, which the leg-space mass at the equilibrium holds
+        // fixed; 2% bounds it.
         assert!(
-            (measured / predicted - 1.0).abs() <= 0.10,
+            (measured / predicted - 1.0).abs() <= 0.02,
             "mode {k}: {measured} vs {predicted} rad/s"
         );
     }

@@ -23,9 +23,14 @@ use crate::mechanics::{LegDrive, LegMotion, Mechanics};
 pub struct RapierSettings {
     /// Solver iterations (substeps) per step. Default 4: at a 1 ms step the
     /// loop-closure gap stays under 1 µm and the pose within 0.1 mm of the
-    /// analytic model (tests/plants.rs); 1 iteration runs 2.5× faster but the
-    /// implicit leg springs soften and those tests fail.
+    /// analytic model (tests/plants.rs).
     pub solver_iterations: usize,
+    /// Gauss–Seidel passes over the joints in each substep. Default 4. The
+    /// closed loops converge slowly: with 1 pass the joints carry a standing
+    /// error, and the legs hold the platform with 12% more force than its
+    /// weight needs (1 substep: 370%); 4 passes bring that to 0.3%, 16
+    /// substeps of 1 pass to 0.1% at twice the cost (tests/hydraulics.rs).
+    pub pgs_iterations: usize,
     /// Gravitational acceleration along −z [m/s²]. Default [`STANDARD_GRAVITY`].
     pub gravity: f64,
 }
@@ -34,6 +39,7 @@ impl Default for RapierSettings {
     fn default() -> Self {
         Self {
             solver_iterations: 4,
+            pgs_iterations: 4,
             gravity: STANDARD_GRAVITY,
         }
     }
@@ -88,6 +94,7 @@ impl RapierMechanics {
         world.integration_parameters.num_solver_iterations = settings.solver_iterations;
         // No colliders: nothing for continuous collision detection to do.
         world.integration_parameters.max_ccd_substeps = 0;
+        world.integration_parameters.num_internal_pgs_iterations = settings.pgs_iterations;
         let base = world.insert_body(RigidBodyBuilder::fixed());
         let platform = world.insert_body(
             RigidBodyBuilder::dynamic()
@@ -184,14 +191,21 @@ impl RapierMechanics {
 
 impl Mechanics for RapierMechanics {
     fn step(&mut self, drive: &LegDrive, dt: f64) -> Result<(), SimError> {
+        // The force at the step's start lengths is applied exactly, as an
+        // external force pair; only its change over the step goes through the
+        // prismatic joint's force-based motor, which the solver treats
+        // implicitly but, as a soft constraint, not exactly.
+        let start = self.legs().length;
+        // The solver's substeps all pull towards one anchor: put it where the
+        // moving anchor is on average at their ends, (n + 1)/(2n) of the step.
+        let n = self.world.integration_parameters.num_solver_iterations as f64;
+        let force = drive.forces_at(&start, dt * (n + 1.0) / (2.0 * n));
         for (i, leg) in self.legs.iter().enumerate() {
-            // The spring is the prismatic joint's force-based motor, which the
-            // solver treats implicitly; the rest is an external force pair.
             if let Some(joint) = self.world.impulse_joints.get_mut(leg.slide, false) {
                 if drive.stiffness[i] > 0.0 {
                     joint.data.set_motor(
                         JointAxis::LinX,
-                        drive.reference_length[i] - leg.neutral_length,
+                        start[i] - leg.neutral_length,
                         0.0,
                         drive.stiffness[i],
                         0.0,
@@ -201,7 +215,7 @@ impl Mechanics for RapierMechanics {
                     joint.data.motor_axes.remove(JointAxesMask::LIN_X);
                 }
             }
-            let push = self.axis(leg) * drive.force[i];
+            let push = self.axis(leg) * force[i];
             let bodies = &mut self.world.bodies;
             bodies[leg.rod].reset_forces(false);
             bodies[leg.rod].add_force(push, false);

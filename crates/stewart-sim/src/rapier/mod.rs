@@ -8,15 +8,20 @@
 //! [`Geometry`](stewart_model::geometry::Geometry) loaded from the URDF. No
 //! colliders: the rig's parts never touch, and the end stops are joint limits.
 //!
-//! The axial leg force acts between barrel and rod: its held part as an
-//! external force pair at each body's centre of mass (both lie on the leg
-//! axis, so the line of action is the leg's), its spring part as the
-//! prismatic joint's force-based motor, which Rapier's solver treats
-//! implicitly. An explicit spring held over a 1 ms step is unstable at these
-//! stiffnesses (the step map grows by `√(1 + (ωh)²/2)` per step, ω ≈ 600 rad/s),
-//! so the implicit motor is the stable choice. Measured cost: the motor's
-//! soft-constraint formulation makes the springs about 12% softer than
-//! nominal (compliance modes ring 5–6% low, tests/plants.rs).
+//! The axial leg force acts between barrel and rod: its value at the
+//! step's start as an external force pair at each body's centre of mass
+//! (both lie on the leg axis, so the line of action is the leg's), its
+//! change over the step through the spring as the prismatic joint's
+//! force-based motor, which Rapier's solver treats implicitly. An explicit
+//! spring held over a 1 ms step is unstable at these stiffnesses (the step
+//! map grows by `√(1 + (ωh)²/2)` per step, ω ≈ 600 rad/s), so the implicit
+//! motor is the stable choice; the compliance modes ring within 0.5% of
+//! `√(K/m)` (tests/plants.rs).
+//!
+//! The closed loops need several Gauss–Seidel passes per substep
+//! ([`RapierSettings::pgs_iterations`]): with one, the joints carry a
+//! standing error that made the legs hold the platform with 12% more force
+//! than its weight needs.
 
 mod convert;
 mod mechanics;
