@@ -32,6 +32,8 @@ fn controllers(c: &mut Criterion) {
         dropped: [false; 6],
         deflection: Some(Vector6::repeat(3.6e-5)),
         deflection_rate: Some(Vector6::zeros()),
+        chamber_pressure: None,
+        supply_pressure: None,
     };
     let theta = InertialParameters::from_geometry(&g).theta;
     let initial = Estimates::uniform(theta, 2.8e7, 20.0, 4000.0);

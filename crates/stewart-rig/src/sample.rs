@@ -19,6 +19,11 @@ pub struct SensorSample {
     pub deflection: Option<Vector6<f64>>,
     /// Deflection rates `ż1` [m/s], with `deflection`.
     pub deflection_rate: Option<Vector6<f64>>,
+    /// Chamber pressures, absolute [Pa], `[cap side A, rod side B]`, where
+    /// the rig has pressure transducers.
+    pub chamber_pressure: Option<[Vector6<f64>; 2]>,
+    /// Supply pressure, absolute [Pa], with `chamber_pressure`.
+    pub supply_pressure: Option<f64>,
 }
 
 /// The six valve commands, in the units the D/A drives: volts, ±10 V full

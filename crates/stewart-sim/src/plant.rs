@@ -1,5 +1,6 @@
-//! A whole simulated plant: mechanics (Rapier or analytic), the paper's
-//! actuators (eq. 1b) and the leg sensors, stepped at a fixed period.
+//! A whole simulated plant: mechanics (Rapier or analytic), the actuators
+//! (the paper's eq. 1b or the servo-hydraulic legs) and the sensors, stepped
+//! at a fixed period.
 
 use nalgebra::{Vector3, Vector6};
 use stewart_model::dynamics::RigidBodyModel;
@@ -8,7 +9,9 @@ use stewart_model::pose::{Pose, Twist};
 
 use crate::actuator::{PaperActuator, PaperActuatorParameters};
 use crate::error::SimError;
+use crate::hydraulics::{HydraulicActuators, HydraulicParameters, HydraulicTruth};
 use crate::mechanics::{LegDrive, LegMotion, Mechanics};
+use crate::pressure_sensor::{PressureSample, PressureSensors};
 use crate::sensor::{LegSample, LegSensors, SensorSettings};
 
 /// Everything the simulation knows, for the recorder and for tests. A
@@ -23,31 +26,171 @@ pub struct PlantTruth {
     pub twist: Twist,
     /// True leg lengths and rates.
     pub legs: LegMotion,
-    /// Actuator positions `qm` [m].
+    /// Actuator positions `qm` [m]: the paper's actuator coordinate, on a
+    /// hydraulic leg the displaced-oil position `q + F/K_h`.
     pub actuator_position: Vector6<f64>,
     /// Actuator velocities `q̇m` [m/s].
     pub actuator_velocity: Vector6<f64>,
-    /// Axial leg forces `K (qm − q)` [N].
+    /// Axial leg forces [N]: `K (qm − q)`, or oil force less friction.
     pub leg_forces: Vector6<f64>,
     /// Largest loop-closure gap [m].
     pub closure_gap: f64,
+    /// Pressures, spools and supply of a hydraulic plant.
+    pub hydraulics: Option<HydraulicTruth>,
 }
 
-/// The paper-model plant: eq. (1a) in `M` (Rapier or analytic), eq. (1b) in
-/// [`PaperActuator`], input `τ` [N] per leg.
+/// The actuator side of a plant: turns its input (per leg, in the unit the
+/// servo amplifier delivers) into what drives the mechanics.
+pub trait Actuators {
+    /// What drives the mechanics over the next step from `legs`.
+    fn drive(&self, legs: &LegMotion) -> LegDrive;
+
+    /// Advances by `dt` [s] with `input` held, the legs having moved from
+    /// `before` to `after` in the mechanics' step.
+    ///
+    /// # Errors
+    /// [`SimError`] when the state stops being finite.
+    fn advance(
+        &mut self,
+        input: &Vector6<f64>,
+        before: &LegMotion,
+        after: &LegMotion,
+        dt: f64,
+    ) -> Result<(), SimError>;
+
+    /// Axial leg forces [N] at `legs`.
+    fn leg_forces(&self, legs: &LegMotion) -> Vector6<f64>;
+
+    /// Actuator positions `qm` [m] and velocities `q̇m` [m/s] at `legs`.
+    fn actuator_state(&self, legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>);
+
+    /// The hydraulic state, where there is one.
+    fn hydraulics(&self, legs: &LegMotion) -> Option<HydraulicTruth>;
+}
+
+impl Actuators for PaperActuator {
+    fn drive(&self, _legs: &LegMotion) -> LegDrive {
+        // The anchor `qm` held over the step: extrapolating it with `q̇m`
+        // rings the actuator mode (√(K/Jm) ≈ 1400 rad/s, ωh = 1.4), which
+        // the step cannot resolve; the exact actuator step then catches up.
+        LegDrive::spring(
+            Vector6::zeros(),
+            Vector6::from_fn(|i, _| self.parameters()[i].stiffness),
+            *self.position(),
+        )
+    }
+
+    fn advance(
+        &mut self,
+        input: &Vector6<f64>,
+        _before: &LegMotion,
+        after: &LegMotion,
+        dt: f64,
+    ) -> Result<(), SimError> {
+        self.step(input, &after.length, dt);
+        Ok(())
+    }
+
+    fn leg_forces(&self, legs: &LegMotion) -> Vector6<f64> {
+        PaperActuator::leg_forces(self, &legs.length)
+    }
+
+    fn actuator_state(&self, _legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>) {
+        (*self.position(), *self.velocity())
+    }
+
+    fn hydraulics(&self, _legs: &LegMotion) -> Option<HydraulicTruth> {
+        None
+    }
+}
+
+impl Actuators for HydraulicActuators {
+    fn drive(&self, legs: &LegMotion) -> LegDrive {
+        HydraulicActuators::drive(self, legs)
+    }
+
+    fn advance(
+        &mut self,
+        input: &Vector6<f64>,
+        before: &LegMotion,
+        after: &LegMotion,
+        dt: f64,
+    ) -> Result<(), SimError> {
+        HydraulicActuators::advance(self, input, before, after, dt)
+    }
+
+    fn leg_forces(&self, _legs: &LegMotion) -> Vector6<f64> {
+        HydraulicActuators::leg_forces(self)
+    }
+
+    fn actuator_state(&self, legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>) {
+        let rate = self.force_rate();
+        let mut position = legs.length;
+        let mut velocity = legs.rate;
+        for i in 0..6 {
+            let k = self.stiffness(i, legs.length[i]);
+            position[i] += self.oil_force(i) / k;
+            velocity[i] += rate[i] / k;
+        }
+        (position, velocity)
+    }
+
+    fn hydraulics(&self, legs: &LegMotion) -> Option<HydraulicTruth> {
+        Some(self.truth(legs))
+    }
+}
+
+/// A plant: mechanics `M` driven by actuators `A`, stepped at a fixed period.
 ///
-/// Each period: the mechanics advanced with the leg springs `K (qm − q)`
-/// pulling towards the actuator positions (implicit in `q`), then the
-/// actuators advanced exactly with the new leg lengths held.
-pub struct PaperPlant<M: Mechanics> {
+/// Each period: the mechanics advanced with the actuators' drive (their leg
+/// force, its stiffness implicit in `q`), then the actuators advanced with
+/// the legs' motion over the step.
+pub struct Plant<M: Mechanics, A: Actuators> {
     mechanics: M,
-    actuator: PaperActuator,
+    actuators: A,
     sensors: LegSensors,
+    pressure_sensors: Option<PressureSensors>,
     period: f64,
     time: f64,
 }
 
-impl<M: Mechanics> PaperPlant<M> {
+/// The paper-model plant: eq. (1a) in `M` (Rapier or analytic), eq. (1b) in
+/// [`PaperActuator`], input `τ` [N] per leg.
+pub type PaperPlant<M> = Plant<M, PaperActuator>;
+
+/// The hydraulic plant: input valve current [A] per leg.
+pub type HydraulicPlant<M> = Plant<M, HydraulicActuators>;
+
+fn check_period(period: f64) -> Result<(), SimError> {
+    if period.is_finite() && period > 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::BadParameter {
+            field: "period",
+            value: period,
+            why: "must be finite and positive",
+        })
+    }
+}
+
+/// Leg forces [N] that hold the mechanics still at its present pose.
+fn static_forces<M: Mechanics>(
+    mechanics: &M,
+    geometry: &Geometry,
+) -> Result<Vector6<f64>, SimError> {
+    let still = Twist {
+        linear: Vector3::zeros(),
+        angular: Vector3::zeros(),
+    };
+    RigidBodyModel::new(geometry.clone())
+        .inverse_dynamics(&mechanics.pose(), &still, &Vector6::zeros())
+        .map_err(|source| SimError::Singular {
+            time_s: 0.0,
+            source,
+        })
+}
+
+impl<M: Mechanics> Plant<M, PaperActuator> {
     /// A plant at rest: the actuators hold the mechanics' current pose
     /// against gravity (static forces from the rigid-body model of `geometry`).
     ///
@@ -60,57 +203,90 @@ impl<M: Mechanics> PaperPlant<M> {
         sensors: SensorSettings,
         period: f64,
     ) -> Result<Self, SimError> {
-        if !(period.is_finite() && period > 0.0) {
-            return Err(SimError::BadParameter {
-                field: "period",
-                value: period,
-                why: "must be finite and positive",
-            });
-        }
-        let still = Twist {
-            linear: Vector3::zeros(),
-            angular: Vector3::zeros(),
-        };
-        let forces = RigidBodyModel::new(geometry.clone())
-            .inverse_dynamics(&mechanics.pose(), &still, &Vector6::zeros())
-            .map_err(|source| SimError::Singular {
-                time_s: 0.0,
-                source,
-            })?;
+        check_period(period)?;
+        let forces = static_forces(&mechanics, geometry)?;
         let actuator = PaperActuator::holding(parameters, &mechanics.legs().length, &forces)?;
         Ok(Self {
             mechanics,
-            actuator,
+            actuators: actuator,
             sensors: LegSensors::new(sensors)?,
+            pressure_sensors: None,
             period,
             time: 0.0,
         })
     }
+}
 
+impl<M: Mechanics> Plant<M, HydraulicActuators> {
+    /// A hydraulic plant at rest: chamber pressures hold the mechanics'
+    /// current pose, the supply where the pump meets the leakage. Returns
+    /// the plant and the valve currents [A] that hold it.
+    ///
+    /// # Errors
+    /// [`SimError`] for bad parameters, a singular start pose or a load the
+    /// supply cannot hold.
+    pub fn settled_hydraulic(
+        mechanics: M,
+        geometry: &Geometry,
+        parameters: HydraulicParameters,
+        sensors: SensorSettings,
+        period: f64,
+    ) -> Result<(Self, Vector6<f64>), SimError> {
+        check_period(period)?;
+        let forces = static_forces(&mechanics, geometry)?;
+        let (actuators, current) = HydraulicActuators::holding(
+            parameters,
+            geometry.lengths_min(),
+            geometry.lengths_max(),
+            &mechanics.legs().length,
+            &forces,
+        )?;
+        let pressure_sensors = PressureSensors::new(sensors.seed ^ 0x5eed, sensors.noise_volts);
+        Ok((
+            Self {
+                mechanics,
+                actuators,
+                sensors: LegSensors::new(sensors)?,
+                pressure_sensors: Some(pressure_sensors),
+                period,
+                time: 0.0,
+            },
+            current,
+        ))
+    }
+}
+
+impl<M: Mechanics, A: Actuators> Plant<M, A> {
     /// The control period [s].
     pub fn period(&self) -> f64 {
         self.period
     }
 
-    /// Advances one period with actuator inputs `tau` [N] held.
+    /// Advances one period with the actuator inputs `input` held (`τ` [N]
+    /// for the paper model, valve current [A] for the hydraulic one).
     ///
     /// # Errors
     /// [`SimError`] when the state stops being finite.
-    pub fn step(&mut self, tau: &Vector6<f64>) -> Result<(), SimError> {
-        if let Some(i) = tau.iter().position(|t| !t.is_finite()) {
+    pub fn step(&mut self, input: &Vector6<f64>) -> Result<(), SimError> {
+        if let Some(i) = input.iter().position(|t| !t.is_finite()) {
             return Err(SimError::NotFinite {
                 time_s: self.time,
-                what: format!("τ of leg {}", i + 1),
+                what: format!("input of leg {}", i + 1),
             });
         }
-        let drive = LegDrive::spring(
-            Vector6::zeros(),
-            Vector6::from_fn(|i, _| self.actuator.parameters()[i].stiffness),
-            *self.actuator.position(),
-        );
+        let before = self.mechanics.legs();
+        let drive = self.actuators.drive(&before);
         self.mechanics.step(&drive, self.period)?;
-        self.actuator
-            .step(tau, &self.mechanics.legs().length, self.period);
+        let after = self.mechanics.legs();
+        self.actuators
+            .advance(input, &before, &after, self.period)
+            .map_err(|e| match e {
+                SimError::NotFinite { what, .. } => SimError::NotFinite {
+                    time_s: self.time + self.period,
+                    what,
+                },
+                other => other,
+            })?;
         self.time += self.period;
         Ok(())
     }
@@ -121,30 +297,48 @@ impl<M: Mechanics> PaperPlant<M> {
         self.sensors.sample(&legs)
     }
 
-    /// What the A/D reads of `truth`, a [`PaperPlant::truth`] taken this period
+    /// What the A/D reads of `truth`, a [`Plant::truth`] taken this period
     /// (saves computing the legs twice when both are needed).
     pub fn sample_of(&mut self, truth: &PlantTruth) -> LegSample {
         self.sensors.sample(&truth.legs)
     }
 
+    /// What the pressure transducers read of `truth`, on a hydraulic plant.
+    pub fn pressures_of(&mut self, truth: &PlantTruth) -> Option<PressureSample> {
+        let hydraulics = truth.hydraulics?;
+        Some(self.pressure_sensors.as_mut()?.sample(&hydraulics))
+    }
+
     /// The full simulated state (recorder and tests only).
     pub fn truth(&self) -> PlantTruth {
         let legs = self.mechanics.legs();
+        let (actuator_position, actuator_velocity) = self.actuators.actuator_state(&legs);
         PlantTruth {
             time: self.time,
             pose: self.mechanics.pose(),
             twist: self.mechanics.twist(),
             legs,
-            actuator_position: *self.actuator.position(),
-            actuator_velocity: *self.actuator.velocity(),
-            leg_forces: self.actuator.leg_forces(&legs.length),
+            actuator_position,
+            actuator_velocity,
+            leg_forces: self.actuators.leg_forces(&legs),
             closure_gap: self.mechanics.closure_gap(),
+            hydraulics: self.actuators.hydraulics(&legs),
         }
     }
 
     /// The sensor chain (fault injection).
     pub fn sensors_mut(&mut self) -> &mut LegSensors {
         &mut self.sensors
+    }
+
+    /// The actuators.
+    pub fn actuators(&self) -> &A {
+        &self.actuators
+    }
+
+    /// The actuators, to change the oil temperature or inject faults.
+    pub fn actuators_mut(&mut self) -> &mut A {
+        &mut self.actuators
     }
 
     /// The mechanics, to swap the payload or read more.

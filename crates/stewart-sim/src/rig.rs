@@ -1,5 +1,6 @@
 //! A simulated plant behind the [`Rig`] trait: the servo amplifier turns
-//! the D/A's volts into the actuator input, `wait` advances the physics one
+//! the D/A's volts into the actuator input (force for the paper model,
+//! valve current for the hydraulic legs), `wait` advances the physics one
 //! period.
 
 use nalgebra::Vector6;
@@ -7,18 +8,20 @@ use stewart_model::geometry::Geometry;
 use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity};
 use stewart_rig::sample::{SensorSample, ValveCommand};
 
+use crate::actuator::PaperActuator;
 use crate::mechanics::Mechanics;
-use crate::plant::{PaperPlant, PlantTruth};
+use crate::plant::{Actuators, Plant, PlantTruth};
 use crate::sensor::SensorFault;
 
 /// Full scale of the D/A [V].
 pub const MAX_VOLTS: f64 = 10.0;
 
-/// The paper-model plant as a rig. The amplifier maps volts to `τ` [N] by
-/// `newtons_per_volt`.
-pub struct SimRig<M: Mechanics> {
-    plant: PaperPlant<M>,
-    newtons_per_volt: f64,
+/// A simulated plant as a rig. The amplifier maps volts to the actuators'
+/// input by `input_per_volt`: `τ` [N/V] on the paper model, valve current
+/// [A/V] on the hydraulic legs.
+pub struct SimRig<M: Mechanics, A: Actuators = PaperActuator> {
+    plant: Plant<M, A>,
+    input_per_volt: f64,
     command: Vector6<f64>,
     state: Lifecycle,
     length_min: [f64; 6],
@@ -28,12 +31,12 @@ pub struct SimRig<M: Mechanics> {
     truth_log: Option<Vec<PlantTruth>>,
 }
 
-impl<M: Mechanics> SimRig<M> {
+impl<M: Mechanics, A: Actuators> SimRig<M, A> {
     /// The rig around `plant`, for the rig `geometry`.
-    pub fn new(plant: PaperPlant<M>, geometry: &Geometry, newtons_per_volt: f64) -> Self {
+    pub fn new(plant: Plant<M, A>, geometry: &Geometry, input_per_volt: f64) -> Self {
         Self {
             plant,
-            newtons_per_volt,
+            input_per_volt,
             command: Vector6::zeros(),
             state: Lifecycle::Unconfigured,
             length_min: geometry.lengths_min(),
@@ -76,9 +79,15 @@ impl<M: Mechanics> SimRig<M> {
         self.plant.sensors_mut().inject(fault);
     }
 
-    /// The amplifier gain [N/V].
-    pub fn newtons_per_volt(&self) -> f64 {
-        self.newtons_per_volt
+    /// The amplifier gain: [N/V] on the paper model, [A/V] on the hydraulic
+    /// legs.
+    pub fn input_per_volt(&self) -> f64 {
+        self.input_per_volt
+    }
+
+    /// The plant, to change oil temperature or inject actuator faults.
+    pub fn plant_mut(&mut self) -> &mut Plant<M, A> {
+        &mut self.plant
     }
 
     fn expect(&self, call: &'static str, allowed: &[Lifecycle]) -> Result<(), RigError> {
@@ -93,7 +102,7 @@ impl<M: Mechanics> SimRig<M> {
     }
 }
 
-impl<M: Mechanics> Rig for SimRig<M> {
+impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
     fn info(&self) -> RigInfo {
         RigInfo {
             period: self.plant.period(),
@@ -127,14 +136,19 @@ impl<M: Mechanics> Rig for SimRig<M> {
         )?;
         let truth = self.plant.truth();
         let s = self.plant.sample_of(&truth);
+        let pressures = self.plant.pressures_of(&truth);
         Ok(SensorSample {
             time: truth.time,
             leg_length: s.length,
             leg_rate: s.rate,
             dropped: s.dropped,
-            // The paper-model rig's deflection transducers, read exactly.
+            // Deflection transducers on the paper-model rig; on the hydraulic
+            // one the oil force over K_h, which the pressures and the leg
+            // model give. Both read exactly.
             deflection: Some(truth.actuator_position - truth.legs.length),
             deflection_rate: Some(truth.actuator_velocity - truth.legs.rate),
+            chamber_pressure: pressures.map(|p| [p.chamber_a, p.chamber_b]),
+            supply_pressure: pressures.map(|p| p.supply),
         })
     }
 
@@ -146,8 +160,8 @@ impl<M: Mechanics> Rig for SimRig<M> {
 
     fn wait(&mut self) -> Result<(), RigError> {
         self.expect("wait", &[Lifecycle::Active, Lifecycle::Parking])?;
-        let tau = self.command * self.newtons_per_volt;
-        self.plant.step(&tau).map_err(|e| RigError::Hardware {
+        let input = self.command * self.input_per_volt;
+        self.plant.step(&input).map_err(|e| RigError::Hardware {
             message: e.to_string(),
             severity: Severity::Stop,
         })?;

@@ -510,6 +510,8 @@ impl Rig for Recording {
             dropped: [false; 6],
             deflection: None,
             deflection_rate: None,
+            chamber_pressure: None,
+            supply_pressure: None,
         })
     }
     fn write(&mut self, c: &ValveCommand) -> Result<(), RigError> {

@@ -273,6 +273,8 @@ mod tests {
             dropped: [false; 6],
             deflection: None,
             deflection_rate: None,
+            chamber_pressure: None,
+            supply_pressure: None,
         };
         let mut s = Supervisor::new(DummyRig::new(info, sample), SafetyConfig::default());
         s.configure().unwrap();
