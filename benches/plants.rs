@@ -1,9 +1,10 @@
-//! Real-time factor of each plant at its chosen step (issue 4).
+//! Real-time factor of each plant at its chosen step (issues 4 and 5).
 //!
-//! One benchmark iteration is one 1 ms control period of the paper-model
-//! plant (mechanics with the leg springs, then the actuators): the real-time
-//! factor is 1 ms over the measured time. Targets: Rapier ≥ 50×, analytic
-//! ≥ 2000×. Figures in `benches/README.md`.
+//! One benchmark iteration is one 1 ms control period (mechanics, then the
+//! actuators, then one sensor sample): the real-time factor is 1 ms over the
+//! measured time. Targets: paper model Rapier ≥ 50×, analytic ≥ 2000×;
+//! hydraulic legs Rapier ≥ 20×, analytic ≥ 500×. Figures in
+//! `benches/README.md`.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -12,8 +13,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector6;
 use stewart_sim::actuator::PaperActuatorParameters;
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
+use stewart_sim::hydraulics::HydraulicParameters;
 use stewart_sim::mechanics::Mechanics;
-use stewart_sim::plant::PaperPlant;
+use stewart_sim::plant::{HydraulicPlant, PaperPlant};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
 use stewart_sim::sensor::SensorSettings;
 
@@ -42,6 +44,39 @@ fn run<M: Mechanics>(
             let tau = hold + Vector6::repeat(50.0 * (k as f64 * 2e-3 * std::f64::consts::PI).sin());
             plant.step(black_box(&tau)).unwrap();
             black_box(plant.sample())
+        })
+    });
+}
+
+fn run_hydraulic<M: Mechanics>(
+    c: &mut Criterion,
+    name: &str,
+    mechanics: M,
+    geometry: &stewart_model::geometry::Geometry,
+) {
+    let sensors =
+        SensorSettings::for_stroke(geometry.legs[0].length_min, geometry.legs[0].length_max);
+    let (mut plant, hold) = HydraulicPlant::settled_hydraulic(
+        mechanics,
+        geometry,
+        HydraulicParameters::reference(),
+        sensors,
+        1e-3,
+    )
+    .unwrap();
+    let rated = HydraulicParameters::reference().valve.rated_current;
+    let mut k = 0u64;
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            // A gentle 1 Hz valve command about the hold keeps the rig moving
+            // (±1% of rated: a few mm of stroke) without reaching the stops.
+            k += 1;
+            let phase = k as f64 * 2e-3 * std::f64::consts::PI;
+            let current = hold + Vector6::repeat(0.01 * rated * phase.sin());
+            plant.step(black_box(&current)).unwrap();
+            let truth = plant.truth();
+            black_box(plant.sample_of(&truth));
+            black_box(plant.pressures_of(&truth))
         })
     });
 }
@@ -79,6 +114,24 @@ fn plants(c: &mut Criterion) {
     run(
         c,
         "plant_period/analytic_1_substep",
+        AnalyticMechanics::new(&g, AnalyticSettings { substeps: 1 }),
+        &g,
+    );
+    run_hydraulic(
+        c,
+        "hydraulic_period/rapier",
+        RapierMechanics::new(&g, RapierSettings::default()),
+        &g,
+    );
+    run_hydraulic(
+        c,
+        "hydraulic_period/analytic",
+        AnalyticMechanics::new(&g, AnalyticSettings::default()),
+        &g,
+    );
+    run_hydraulic(
+        c,
+        "hydraulic_period/analytic_1_substep",
         AnalyticMechanics::new(&g, AnalyticSettings { substeps: 1 }),
         &g,
     );
