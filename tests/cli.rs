@@ -392,6 +392,32 @@ fn bad_scenarios_are_rejected_before_running_naming_file_field_and_value() {
             SHORT_SINE.replace("[controller]\nkind = \"pid\"\n", "[controller]\n"),
             "missing field `kind`",
         ),
+        (
+            "cold-oil",
+            SHORT_SINE.replace(
+                "mechanics = \"analytic\"",
+                "mechanics = \"analytic\"\nactuator = \"hydraulic\"\noil_temperature_c = -5.0",
+            ),
+            "field `plant.oil_temperature_c` = -5",
+        ),
+        (
+            "adaptive-on-oil",
+            SHORT_SINE
+                .replace(
+                    "mechanics = \"analytic\"",
+                    "mechanics = \"analytic\"\nactuator = \"hydraulic\"",
+                )
+                .replace("kind = \"pid\"", "kind = \"adaptive-backstepping\""),
+            "needs plant.actuator = \"paper\"",
+        ),
+        (
+            "missing-hydraulics",
+            SHORT_SINE.replace(
+                "mechanics = \"analytic\"",
+                "mechanics = \"analytic\"\nactuator = \"hydraulic\"\nhydraulics = \"nowhere.toml\"",
+            ),
+            "nowhere.toml",
+        ),
     ];
     for (name, text, expected) in cases {
         let scenario = write_scenario(&dir, name, &text);

@@ -10,19 +10,19 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
 use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
-use stewart_control::pid::{LegPid, PidGains};
+use stewart_control::pid::LegPid;
 use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
 use stewart_model::inertia::MassProperties;
 use stewart_rig::prelude::*;
 use stewart_sim::actuator::PaperActuatorParameters;
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
 use stewart_sim::mechanics::Mechanics;
-use stewart_sim::plant::PaperPlant;
+use stewart_sim::plant::{Actuators, HydraulicPlant, PaperPlant};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
 use stewart_sim::rig::SimRig;
 use stewart_sim::sensor::SensorSettings;
 
-use crate::scenario::{ControllerKind, MechanicsKind, Scenario};
+use crate::scenario::{ActuatorKind, ControllerKind, MechanicsKind, Scenario};
 pub use metrics::Metrics;
 
 /// Controller deadline on simulated rigs [s]: long enough that a CI machine
@@ -92,14 +92,40 @@ fn run_on<M: Mechanics>(
         seed: scenario.seed,
         ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
     };
-    let plant = PaperPlant::settled(
-        mechanics,
-        g,
-        [PaperActuatorParameters::default(); 6],
-        sensors,
-        scenario.period,
-    )?;
-    let mut sim = SimRig::new(plant, g, scenario.newtons_per_volt);
+    match &scenario.actuator {
+        ActuatorKind::Paper => {
+            let plant = PaperPlant::settled(
+                mechanics,
+                g,
+                [PaperActuatorParameters::default(); 6],
+                sensors,
+                scenario.period,
+            )?;
+            let sim = SimRig::new(plant, g, scenario.newtons_per_volt);
+            run_rig(scenario, sim, out, stop, quiet)
+        }
+        ActuatorKind::Hydraulic(parameters) => {
+            let (plant, _) = HydraulicPlant::settled_hydraulic(
+                mechanics,
+                g,
+                **parameters,
+                sensors,
+                scenario.period,
+            )?;
+            let sim = SimRig::new(plant, g, parameters.valve.amplifier_gain);
+            run_rig(scenario, sim, out, stop, quiet)
+        }
+    }
+}
+
+fn run_rig<M: Mechanics, A: Actuators>(
+    scenario: &Scenario,
+    mut sim: SimRig<M, A>,
+    out: &Path,
+    stop: &AtomicBool,
+    quiet: bool,
+) -> Result<Metrics> {
+    let g = &scenario.geometry;
     sim.record_truth();
     for f in &scenario.faults {
         sim.schedule_sensor_fault(f.at, f.fault);
@@ -112,7 +138,7 @@ fn run_on<M: Mechanics>(
     let mut controller: Box<dyn Controller> = match scenario.controller {
         ControllerKind::Pid => Box::new(LegPid::new(
             nominal,
-            PidGains::default(),
+            scenario.pid_gains,
             scenario.newtons_per_volt,
         )),
         ControllerKind::ComputedTorque => Box::new(ComputedTorque::new(

@@ -49,9 +49,16 @@ pub struct ScenarioSection {
 pub struct PlantSection {
     /// `"rapier"` or `"analytic"`.
     pub mechanics: String,
-    /// `"paper"` (eq. 1b).
+    /// `"paper"` (eq. 1b) or `"hydraulic"` (servo valves, cylinders, supply).
     #[serde(default = "default_actuator")]
     pub actuator: String,
+    /// Hydraulic model file, relative to the scenario file; the reference
+    /// rig's `models/hydraulics.toml` if absent.
+    #[serde(default)]
+    pub hydraulics: Option<String>,
+    /// Oil temperature [°C], 10…50, over the model file's.
+    #[serde(default)]
+    pub oil_temperature_c: Option<f64>,
     /// URDF path, relative to the scenario file; the reference rig if absent.
     #[serde(default)]
     pub model: Option<String>,
@@ -140,6 +147,15 @@ pub struct ControllerSection {
     /// fraction of the true stiffness. Default 1.
     #[serde(default)]
     pub stiffness_estimate_factor: Option<f64>,
+    /// PID proportional gain [N/m]; the paper-model tuning if absent.
+    #[serde(default)]
+    pub pid_proportional_n_per_m: Option<f64>,
+    /// PID integral gain [N/(m·s)].
+    #[serde(default)]
+    pub pid_integral_n_per_m_s: Option<f64>,
+    /// PID derivative gain [N·s/m].
+    #[serde(default)]
+    pub pid_derivative_n_s_per_m: Option<f64>,
 }
 
 /// `[sensors]`.

@@ -9,9 +9,11 @@ use std::path::{Path, PathBuf};
 use anyhow::{Result, anyhow, bail};
 use nalgebra::Vector6;
 use stewart_control::jet::Jet;
+use stewart_control::pid::PidGains;
 use stewart_control::trajectory::Trajectory;
 use stewart_model::geometry::Geometry;
 use stewart_model::workspace::check_reachable;
+use stewart_sim::hydraulics::HydraulicParameters;
 
 use crate::model::ModelArg;
 
@@ -27,6 +29,15 @@ pub enum MechanicsKind {
     Rapier,
     /// The analytic leg-space model.
     Analytic,
+}
+
+/// Which actuators drive the legs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ActuatorKind {
+    /// The paper's eq. (1b) with the reference parameters.
+    Paper,
+    /// Servo-hydraulic legs.
+    Hydraulic(Box<HydraulicParameters>),
 }
 
 /// Which controller runs.
@@ -87,6 +98,8 @@ pub struct Scenario {
     pub rated_geometry: Geometry,
     /// Mechanics.
     pub mechanics: MechanicsKind,
+    /// Actuators.
+    pub actuator: ActuatorKind,
     /// Control period [s].
     pub period: f64,
     /// Whether the controller knows the payload.
@@ -95,8 +108,11 @@ pub struct Scenario {
     pub trajectory: Trajectory,
     /// The controller.
     pub controller: ControllerKind,
-    /// Amplifier gain [N/V].
+    /// Amplifier gain the controller assumes [N/V]: on hydraulic legs the
+    /// blocked-force gain of the (1b) mapping.
     pub newtons_per_volt: f64,
+    /// PID gains.
+    pub pid_gains: PidGains,
     /// Initial stiffness estimates over the true stiffness.
     pub stiffness_estimate_factor: f64,
     /// Sensor noise [V], delay [samples], dropout probability.
@@ -114,6 +130,44 @@ pub struct Scenario {
 /// An error about field `field` with value `value` of the file at `path`.
 fn bad(path: &Path, field: &str, value: impl std::fmt::Display, why: &str) -> anyhow::Error {
     anyhow!("{}: field `{field}` = {value}: {why}", path.display())
+}
+
+fn non_negative(path: &Path, field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(bad(path, field, v, "must be a finite number ≥ 0"))
+    }
+}
+
+/// The hydraulic parameters `[plant]` names, with its oil temperature.
+fn hydraulics(path: &Path, plant: &file::PlantSection) -> Result<HydraulicParameters> {
+    let mut parameters = match &plant.hydraulics {
+        Some(name) => {
+            let file = path.parent().unwrap_or(Path::new(".")).join(name);
+            HydraulicParameters::load(&file).map_err(|e| {
+                bad(
+                    path,
+                    "plant.hydraulics",
+                    format!("{name:?}"),
+                    &e.to_string(),
+                )
+            })?
+        }
+        None => HydraulicParameters::reference(),
+    };
+    if let Some(t) = plant.oil_temperature_c {
+        if !(t.is_finite() && (10.0..=50.0).contains(&t)) {
+            return Err(bad(
+                path,
+                "plant.oil_temperature_c",
+                t,
+                "must be within 10…50 °C",
+            ));
+        }
+        parameters.temperature = t;
+    }
+    Ok(parameters)
 }
 
 fn positive(path: &Path, field: &str, v: f64) -> Result<f64> {
@@ -150,14 +204,18 @@ impl Scenario {
                 ));
             }
         };
-        if raw.plant.actuator != "paper" {
-            return Err(bad(
-                p,
-                "plant.actuator",
-                format!("{:?}", raw.plant.actuator),
-                "expected \"paper\" (the hydraulic actuator is issue 5)",
-            ));
-        }
+        let actuator = match raw.plant.actuator.as_str() {
+            "paper" => ActuatorKind::Paper,
+            "hydraulic" => ActuatorKind::Hydraulic(Box::new(hydraulics(p, &raw.plant)?)),
+            other => {
+                return Err(bad(
+                    p,
+                    "plant.actuator",
+                    format!("{other:?}"),
+                    "expected \"paper\" or \"hydraulic\"",
+                ));
+            }
+        };
         let period = positive(p, "plant.period_ms", raw.plant.period_ms)? * 1e-3;
         if period > 0.01 {
             return Err(bad(
@@ -234,6 +292,42 @@ impl Scenario {
                     "expected \"pid\", \"computed-torque\" or \"adaptive-backstepping\"",
                 ));
             }
+        };
+        if controller == ControllerKind::AdaptiveBackstepping
+            && matches!(actuator, ActuatorKind::Hydraulic(_))
+        {
+            return Err(bad(
+                p,
+                "controller.kind",
+                "\"adaptive-backstepping\"",
+                "needs plant.actuator = \"paper\": its (1b) estimates and bounds do not fit a \
+                 hydraulic leg's Jm and Bm (docs/hydraulics.md)",
+            ));
+        }
+        let defaults = PidGains::default();
+        let pid_gains = PidGains {
+            proportional: positive(
+                p,
+                "controller.pid_proportional_n_per_m",
+                raw.controller
+                    .pid_proportional_n_per_m
+                    .unwrap_or(defaults.proportional),
+            )?,
+            integral: non_negative(
+                p,
+                "controller.pid_integral_n_per_m_s",
+                raw.controller
+                    .pid_integral_n_per_m_s
+                    .unwrap_or(defaults.integral),
+            )?,
+            derivative: non_negative(
+                p,
+                "controller.pid_derivative_n_s_per_m",
+                raw.controller
+                    .pid_derivative_n_s_per_m
+                    .unwrap_or(defaults.derivative),
+            )?,
+            integral_limit: defaults.integral_limit,
         };
         let newtons_per_volt = positive(
             p,
@@ -373,11 +467,13 @@ impl Scenario {
             geometry,
             rated_geometry,
             mechanics,
+            actuator,
             period,
             payload_known,
             trajectory,
             controller,
             newtons_per_volt,
+            pid_gains,
             stiffness_estimate_factor,
             sensor_noise,
             sensor_delay,

@@ -9,7 +9,10 @@ use stewart_sim::hydraulics::paper::paper_equivalent;
 use stewart_sim::hydraulics::{HydraulicActuators, HydraulicParameters};
 
 fn main() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/reference-rig.urdf");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/reference-rig.urdf"
+    );
     let g = stewart_model::urdf::load(std::path::Path::new(path)).expect("reference rig");
     let (lo, hi) = (g.legs[0].length_min, g.legs[0].length_max);
     println!("| stroke position | K [MN/m] | Bm [MN·s/m] | Jm [t] | τ per mA [kN] | temperature |");

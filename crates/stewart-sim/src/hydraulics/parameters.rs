@@ -35,12 +35,12 @@ pub struct HydraulicParameters {
 #[derive(Debug, thiserror::Error)]
 pub enum HydraulicsFileError {
     /// The file cannot be read.
-    #[error("{file}: {source}")]
+    #[error("{file}: {reason}")]
     Read {
         /// The file.
         file: String,
         /// Why.
-        source: std::io::Error,
+        reason: std::io::Error,
     },
     /// Not valid TOML, an unknown key or a missing one.
     #[error("{file}: {message}")]
@@ -155,9 +155,9 @@ impl HydraulicParameters {
     /// where one is wrong.
     pub fn load(path: &Path) -> Result<Self, HydraulicsFileError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| HydraulicsFileError::Read {
+        let text = std::fs::read_to_string(path).map_err(|reason| HydraulicsFileError::Read {
             file: file.clone(),
-            source,
+            reason,
         })?;
         Self::parse(&text, &file)
     }
