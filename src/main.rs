@@ -6,6 +6,7 @@
 
 mod commands;
 mod model;
+mod recording;
 mod runner;
 mod scenario;
 mod units;

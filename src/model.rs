@@ -21,6 +21,18 @@ pub struct ModelArg {
 }
 
 impl ModelArg {
+    /// The selected model's URDF text (for the recorder's shapes).
+    ///
+    /// # Errors
+    /// When the file cannot be read.
+    pub fn urdf_text(&self) -> Result<String> {
+        Ok(match &self.model {
+            Some(path) => std::fs::read_to_string(path)
+                .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?,
+            None => REFERENCE_RIG.to_owned(),
+        })
+    }
+
     /// Loads the selected model.
     pub fn load(&self) -> Result<Geometry> {
         Ok(match &self.model {

@@ -411,6 +411,14 @@ fn bad_scenarios_are_rejected_before_running_naming_file_field_and_value() {
             "needs plant.actuator = \"paper\"",
         ),
         (
+            "valve-on-paper",
+            SHORT_SINE.replace(
+                "[criteria]",
+                "[[faults]]\nat_s = 1.0\nkind = \"stuck-valve\"\nleg = 2\n[criteria]",
+            ),
+            "needs plant.actuator = \"hydraulic\"",
+        ),
+        (
             "missing-hydraulics",
             SHORT_SINE.replace(
                 "mechanics = \"analytic\"",
@@ -438,6 +446,85 @@ fn bad_scenarios_are_rejected_before_running_naming_file_field_and_value() {
             !out.exists(),
             "{name}: nothing may run before validation passes"
         );
+    }
+}
+
+#[test]
+fn pose_files_are_checked_naming_file_line_and_value() {
+    let dir = temp_dir("run_csv");
+    let scenario = |name: &str| {
+        write_scenario(
+            &dir,
+            name,
+            &SHORT_SINE
+                .replace("kind = \"axis-sine\"", "kind = \"csv\"")
+                .replace("axis = \"heave\"", &format!("file = \"{name}.csv\""))
+                .replace("amplitude_mm = 20.0\n", "")
+                .replace("frequency_hz = 0.5\n", "")
+                .replace("blend_s = 1.0\n", ""),
+        )
+    };
+    let header = "time_s,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n";
+    let rows = |f: &dyn Fn(usize) -> String| (0..=400).map(f).collect::<String>();
+    let good = rows(&|k| {
+        format!(
+            "{:.2},0,0,{:.4},0,0,0\n",
+            k as f64 * 0.01,
+            5.0 * (k as f64 * 0.01).sin()
+        )
+    });
+    let cases = [
+        ("fine", format!("{header}{good}"), None),
+        (
+            "header",
+            format!("time,x,y,z\n{good}"),
+            Some("header.csv:1: header"),
+        ),
+        (
+            "text",
+            format!("{header}0.00,0,0,0,0,0,0\n0.01,0,abc,0,0,0,0\n"),
+            Some("text.csv:3: y_mm = \"abc\""),
+        ),
+        (
+            "uneven",
+            format!("{header}0.00,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.03,0,0,0,0,0,0\n"),
+            Some("breaks the uniform step"),
+        ),
+        (
+            "short",
+            format!(
+                "{header}{}",
+                rows(&|k| format!("{:.2},0,0,0,0,0,0\n", k as f64 * 0.01))
+                    .lines()
+                    .take(101)
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            ),
+            Some("ends at 1 s"),
+        ),
+    ];
+    for (name, csv, expected) in cases {
+        std::fs::write(dir.join(format!("{name}.csv")), csv).unwrap();
+        let file = scenario(name);
+        let o = stewart(&[
+            "run",
+            file.to_str().unwrap(),
+            "--out",
+            dir.join(name).to_str().unwrap(),
+        ]);
+        match expected {
+            None => assert_eq!(o.status.code(), Some(0), "{name}: {}", stderr(&o)),
+            Some(text) => {
+                assert_eq!(o.status.code(), Some(2), "{name}");
+                let e = stderr(&o);
+                assert!(
+                    e.contains(&format!("{name}.toml"))
+                        && (e.contains("trajectory.file") || e.contains("scenario.duration_s")),
+                    "{name}: {e}"
+                );
+                assert!(e.contains(text), "{name}: {e}");
+            }
+        }
     }
 }
 
@@ -530,6 +617,42 @@ fn csv_rows(path: &Path) -> Vec<String> {
         .lines()
         .map(str::to_owned)
         .collect()
+}
+
+#[test]
+fn a_sweep_declared_in_the_file_runs_without_flags_and_bad_ones_are_named() {
+    let dir = temp_dir("sweep_in_file");
+    let text =
+        format!("{SWEEP_BASE}\n[sweep]\nvary = [\"payload_kg=0..500:2\", \"f=0.25..0.5:2\"]\n");
+    let scenario = write_scenario(&dir, "declared", &text);
+    let out = dir.join("out");
+    let o = stewart(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let rows = csv_rows(&out.join("sweep.csv"));
+    assert_eq!(rows.len(), 1 + 4, "{rows:?}");
+    assert!(rows[0].starts_with("run,payload_kg,f,pass"));
+    let bad = write_scenario(
+        &dir,
+        "bad-sweep",
+        &format!("{SWEEP_BASE}\n[sweep]\nvary = [\"mass=0..500:2\"]\n"),
+    );
+    let o = stewart(&[
+        "run",
+        bad.to_str().unwrap(),
+        "--out",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("bad-sweep.toml") && e.contains("sweep.vary[0]") && e.contains("\"mass\""),
+        "{e}"
+    );
 }
 
 #[test]

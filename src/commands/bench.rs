@@ -5,6 +5,7 @@
 
 use std::hint::black_box;
 use std::process::ExitCode;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use anyhow::Result;
@@ -19,19 +20,24 @@ use stewart_rig::controller::Controller;
 use stewart_rig::sample::SensorSample;
 use stewart_sim::actuator::PaperActuatorParameters;
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
+use stewart_sim::hydraulics::HydraulicParameters;
 use stewart_sim::mechanics::Mechanics;
-use stewart_sim::plant::PaperPlant;
+use stewart_sim::plant::{HydraulicPlant, PaperPlant};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
 use stewart_sim::sensor::SensorSettings;
 
 use crate::model::ModelArg;
+use crate::recording::{DEFAULT_RATE, RecordingOptions, RerunTarget};
+use crate::runner::run_scenario;
+use crate::scenario::Scenario;
 
 /// Flags of `stewart bench`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
     pub model: ModelArg,
-    /// Print JSON: an array of `{name, seconds_per_call, target_seconds, real_time_factor}`.
+    /// Print JSON: an array of `{name, seconds_per_call, target_seconds,
+    /// real_time_factor}`, and for the recording `{name, share, target_share}`.
     #[arg(long)]
     pub json: bool,
 }
@@ -60,6 +66,66 @@ fn time_per_call(mut f: impl FnMut()) -> f64 {
         .collect();
     samples.sort_by(f64::total_cmp);
     samples[samples.len() / 2]
+}
+
+fn hydraulic_period<M: Mechanics>(
+    mechanics: M,
+    g: &stewart_model::geometry::Geometry,
+) -> Result<f64> {
+    let sensors = SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max);
+    let parameters = HydraulicParameters::reference();
+    let (mut plant, hold) =
+        HydraulicPlant::settled_hydraulic(mechanics, g, parameters, sensors, 1e-3)?;
+    let rated = parameters.valve.rated_current;
+    let mut k = 0u64;
+    Ok(time_per_call(|| {
+        k += 1;
+        let phase = k as f64 * 2e-3 * std::f64::consts::PI;
+        plant
+            .step(&(hold + Vector6::repeat(0.01 * rated * phase.sin())))
+            .expect("plant steps");
+        let truth = plant.truth();
+        black_box(plant.sample_of(&truth));
+        black_box(plant.pressures_of(&truth));
+    }))
+}
+
+/// Share of run time [–] that saving a Rerun recording adds to the
+/// paper circle (10 s, Rapier, adaptive): the median of three runs each way.
+fn recording_overhead() -> Result<f64> {
+    let dir = std::env::temp_dir().join(format!("stewart-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let file = dir.join("paper-circle.toml");
+    let text = include_str!("../../scenarios/paper-circle.toml");
+    anyhow::ensure!(
+        text.contains("duration_s = 60.0"),
+        "scenarios/paper-circle.toml no longer says duration_s = 60.0"
+    );
+    // Ten seconds, judged over all of it (the verdict does not matter here).
+    let short = text
+        .replace("duration_s = 60.0", "duration_s = 10.0")
+        .replace("window_start_s = 50.0", "window_start_s = 0.0");
+    std::fs::write(&file, short)?;
+    let scenario = Scenario::load(&file)?;
+    let stop = AtomicBool::new(false);
+    let recording = RecordingOptions {
+        target: RerunTarget::Save(dir.join("run.rrd")),
+        rate: DEFAULT_RATE,
+    };
+    let timed = |with: Option<&RecordingOptions>| -> Result<f64> {
+        let mut times = Vec::new();
+        for _ in 0..3 {
+            let start = Instant::now();
+            run_scenario(&scenario, &dir.join("out"), &stop, true, with)?;
+            times.push(start.elapsed().as_secs_f64());
+        }
+        times.sort_by(f64::total_cmp);
+        Ok(times[1])
+    };
+    let without = timed(None)?;
+    let with = timed(Some(&recording))?;
+    std::fs::remove_dir_all(&dir)?;
+    Ok(with / without - 1.0)
 }
 
 fn plant_period<M: Mechanics>(mechanics: M, g: &stewart_model::geometry::Geometry) -> Result<f64> {
@@ -169,6 +235,21 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         Some(1e-3 / 2000.0),
         true,
     ));
+    rows.push((
+        "plant: Rapier + hydraulic legs, 1 ms",
+        hydraulic_period(RapierMechanics::new(&g, RapierSettings::default()), &g)?,
+        Some(1e-3 / 20.0),
+        true,
+    ));
+    rows.push((
+        "plant: analytic + hydraulic legs, 1 ms",
+        hydraulic_period(AnalyticMechanics::new(&g, AnalyticSettings::default()), &g)?,
+        Some(1e-3 / 500.0),
+        true,
+    ));
+    // The recording's cost is a share of a real run, not a time per call.
+    let overhead = recording_overhead()?;
+    const OVERHEAD_TARGET: f64 = 0.20;
     if args.json {
         let out: Vec<_> = rows
             .iter()
@@ -180,6 +261,11 @@ pub fn run(args: &Args) -> Result<ExitCode> {
                     "real_time_factor": if *plant { Some(1e-3 / t) } else { None },
                 })
             })
+            .chain(std::iter::once(serde_json::json!({
+                "name": "recording: Rerun save, share of run time",
+                "share": overhead,
+                "target_share": OVERHEAD_TARGET,
+            })))
             .collect();
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(ExitCode::SUCCESS);
@@ -202,5 +288,16 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         let met = target.map_or("-", |g| if *t <= g { "yes" } else { "no" });
         println!("{name:<44} {shown:>12} {goal:>12} {met:>8}");
     }
+    println!(
+        "{:<44} {:>12} {:>12} {:>8}",
+        "recording: Rerun save, share of run time",
+        format!("{:.0}%", overhead * 100.0),
+        format!("≤ {:.0}%", OVERHEAD_TARGET * 100.0),
+        if overhead <= OVERHEAD_TARGET {
+            "yes"
+        } else {
+            "no"
+        }
+    );
     Ok(ExitCode::SUCCESS)
 }

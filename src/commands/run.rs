@@ -8,6 +8,7 @@ use std::sync::atomic::AtomicBool;
 
 use anyhow::{Context, Result};
 
+use crate::recording::RerunArgs;
 use crate::runner::run_scenario;
 use crate::scenario::Scenario;
 
@@ -20,11 +21,15 @@ pub struct Args {
     /// `out/<scenario name>`.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Rerun recording.
+    #[command(flatten)]
+    pub rerun: RerunArgs,
 }
 
 /// Runs the command: 0 when every criterion passes, 1 when one fails.
 pub fn run(args: &Args) -> Result<ExitCode> {
     let scenario = Scenario::load(&args.scenario)?;
+    let recording = args.rerun.options()?;
     let out = args
         .out
         .clone()
@@ -37,7 +42,7 @@ pub fn run(args: &Args) -> Result<ExitCode> {
             .context("installing the signal handler")?;
     }
     let quiet = !std::io::stderr().is_terminal();
-    let metrics = run_scenario(&scenario, &out, &stop, quiet)?;
+    let metrics = run_scenario(&scenario, &out, &stop, quiet, recording.as_ref())?;
     let m = &metrics.json;
     println!(
         "{}: {} after {:.1} s simulated ({:.0}x real time); worst leg RMS error {:.4} mm; {}",
@@ -65,6 +70,9 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         );
     }
     println!("metrics: {}", out.join("metrics.json").display());
+    if let Some(crate::recording::RerunTarget::Save(path)) = recording.as_ref().map(|r| &r.target) {
+        println!("recording: {}", path.display());
+    }
     Ok(if metrics.pass {
         ExitCode::SUCCESS
     } else {

@@ -11,8 +11,10 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use crate::recording::{RecordingOptions, RerunArgs};
 use crate::runner::run_scenario;
 use crate::scenario::Scenario;
+use crate::scenario::vary::{Range, parse_range};
 
 /// Flags of `stewart sweep`.
 #[derive(Debug, clap::Args)]
@@ -39,34 +41,9 @@ pub struct Args {
     /// Join the shard CSVs `FILES…` into `--out`'s `sweep.csv`.
     #[arg(long, value_name = "FILES", num_args = 1..)]
     pub merge: Vec<PathBuf>,
-}
-
-struct Range {
-    name: String,
-    from: f64,
-    to: f64,
-    count: usize,
-}
-
-fn parse_range(text: &str) -> Result<Range> {
-    let err = || anyhow!("--vary {text}: expected NAME=FROM..TO:COUNT, e.g. payload_kg=0..500:6");
-    let (name, rest) = text.split_once('=').ok_or_else(err)?;
-    let (span, count) = rest.split_once(':').ok_or_else(err)?;
-    let (from, to) = span.split_once("..").ok_or_else(err)?;
-    let (from, to): (f64, f64) = (
-        from.trim().parse().map_err(|_| err())?,
-        to.trim().parse().map_err(|_| err())?,
-    );
-    let count: usize = count.trim().parse().map_err(|_| err())?;
-    if count == 0 || !from.is_finite() || !to.is_finite() {
-        return Err(err());
-    }
-    Ok(Range {
-        name: name.trim().to_string(),
-        from,
-        to,
-        count,
-    })
+    /// Rerun recording of every run.
+    #[command(flatten)]
+    pub rerun: RerunArgs,
 }
 
 /// Every run's values, in a fixed order: the grid (last figure fastest) or
@@ -128,17 +105,38 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         .as_ref()
         .ok_or_else(|| anyhow!("stewart sweep needs a scenario file (or --merge)"))?;
     let base = Scenario::load(path)?;
-    let ranges: Vec<Range> = args
-        .vary
-        .iter()
-        .map(|v| parse_range(v))
-        .collect::<Result<_>>()?;
+    // The command line's ranges, or else the file's `[sweep]`.
+    let (ranges, monte_carlo, seed): (Vec<Range>, _, _) = if args.vary.is_empty() {
+        (
+            base.sweep
+                .vary
+                .iter()
+                .map(|v| parse_range(v))
+                .collect::<Result<_>>()?,
+            args.monte_carlo.or(base.sweep.monte_carlo),
+            if args.seed == 0 {
+                base.sweep.seed
+            } else {
+                args.seed
+            },
+        )
+    } else {
+        (
+            args.vary
+                .iter()
+                .map(|v| parse_range(v))
+                .collect::<Result<_>>()?,
+            args.monte_carlo,
+            args.seed,
+        )
+    };
     if ranges.is_empty() {
-        bail!("stewart sweep needs at least one --vary");
+        bail!("stewart sweep needs at least one --vary (or a [sweep] section with vary)");
     }
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
+    let recording = args.rerun.options()?;
     // Check every run before running any.
-    let runs: Vec<(usize, Vec<f64>, Scenario)> = points(&ranges, args.monte_carlo, args.seed)
+    let runs: Vec<(usize, Vec<f64>, Scenario)> = points(&ranges, monte_carlo, seed)
         .into_iter()
         .enumerate()
         .filter(|(i, _)| shard.is_none_or(|(k, n)| i % n == k - 1))
@@ -165,7 +163,17 @@ pub fn run(args: &Args) -> Result<ExitCode> {
     let results: Vec<Result<(usize, Vec<f64>, serde_json::Value)>> = runs
         .par_iter()
         .map(|(i, values, s)| {
-            let m = run_scenario(s, &out.join(format!("run-{i:04}")), &stop, true)?;
+            let recording = recording.as_ref().map(|r| RecordingOptions {
+                target: r.target.for_run(&s.name),
+                rate: r.rate,
+            });
+            let m = run_scenario(
+                s,
+                &out.join(format!("run-{i:04}")),
+                &stop,
+                true,
+                recording.as_ref(),
+            )?;
             bar.inc(1);
             Ok((*i, values.clone(), m.json))
         })

@@ -15,8 +15,9 @@
 //! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
 //! | `saturation_time_s` | time with any valve command saturated |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
+//! | `hydraulics` | null on the paper model; else `pump_saturated_s` (time at the pump's full flow), `peak_pump_flow_l_min`, `min_supply_pressure_mpa`, `peak_chamber_pressure_mpa` (gauge) |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
-//! | `criteria` | per criterion: `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `no_supervisor_fault` or `supervisor_fault_expected`), `limit`, `value`, `pass` |
+//! | `criteria` | per criterion: `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `no_supervisor_fault` `supervisor_fault_expected` or `min_pump_saturated_s`), `limit`, `value`, `pass` |
 //! | `pass` | every criterion passed |
 
 use std::io::Write;
@@ -32,6 +33,45 @@ use crate::scenario::Scenario;
 
 /// Piston area assumed for the flow demand [m²] (63 mm bore, models/README.md).
 const PISTON_AREA: f64 = std::f64::consts::PI * 0.0315 * 0.0315;
+
+/// What the hydraulics did over a run.
+struct HydraulicFigures {
+    /// Time at the pump's full flow [s].
+    pump_saturated: f64,
+    /// Largest pump flow [m³/s].
+    peak_pump_flow: f64,
+    /// Lowest supply pressure, gauge [Pa].
+    min_supply_gauge: f64,
+    /// Highest chamber pressure, gauge [Pa].
+    peak_chamber_gauge: f64,
+}
+
+fn hydraulic_figures(truth: &[PlantTruth], period: f64) -> Option<HydraulicFigures> {
+    let atm = stewart_sim::hydraulics::oil::ATMOSPHERIC_PRESSURE;
+    let mut f = HydraulicFigures {
+        pump_saturated: 0.0,
+        peak_pump_flow: 0.0,
+        min_supply_gauge: f64::INFINITY,
+        peak_chamber_gauge: f64::NEG_INFINITY,
+    };
+    truth.first()?.hydraulics?;
+    let mut peak = 0.0f64;
+    for h in truth.iter().filter_map(|t| t.hydraulics) {
+        peak = peak.max(h.pump_flow);
+        f.min_supply_gauge = f.min_supply_gauge.min(h.supply_pressure - atm);
+        f.peak_chamber_gauge = f
+            .peak_chamber_gauge
+            .max(h.pressure_a.max().max(h.pressure_b.max()) - atm);
+    }
+    f.peak_pump_flow = peak;
+    f.pump_saturated = truth
+        .iter()
+        .filter_map(|t| t.hydraulics)
+        .filter(|h| h.pump_flow >= 0.999 * h.pump_flow_limit)
+        .count() as f64
+        * period;
+    Some(f)
+}
 
 /// The figures of one run.
 #[derive(Debug, Clone)]
@@ -179,6 +219,11 @@ impl Metrics {
                 report.events.is_empty(),
             ));
         }
+        let hydraulics = hydraulic_figures(controlled, scenario.period);
+        if let Some(limit) = c.min_pump_saturated {
+            let value = hydraulics.as_ref().map_or(0.0, |h| h.pump_saturated);
+            criteria.push(("min_pump_saturated_s", limit, value, value >= limit));
+        }
         let pass = criteria.iter().all(|c| c.3);
         let outcome = match report.outcome {
             RunOutcome::Completed => "completed",
@@ -201,6 +246,12 @@ impl Metrics {
             "dof": dof,
             "saturation_time_s": saturated_periods as f64 * scenario.period,
             "peak_flow_demand_l_min": flow,
+            "hydraulics": hydraulics.map(|h| json!({
+                "pump_saturated_s": h.pump_saturated,
+                "peak_pump_flow_l_min": h.peak_pump_flow * 60_000.0,
+                "min_supply_pressure_mpa": h.min_supply_gauge * 1e-6,
+                "peak_chamber_pressure_mpa": h.peak_chamber_gauge * 1e-6,
+            })),
             "events": report.events.iter().map(|e| json!({"time_s": e.time, "leg": e.leg, "reason": e.reason.to_string()})).collect::<Vec<_>>(),
             "criteria": criteria.iter().map(|(n, l, v, p)| json!({"name": n, "limit": l, "value": v, "pass": p})).collect::<Vec<_>>(),
             "pass": pass,

@@ -8,20 +8,25 @@ use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use nalgebra::Vector6;
 use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
 use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
 use stewart_control::pid::LegPid;
 use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
 use stewart_model::inertia::MassProperties;
 use stewart_rig::prelude::*;
+use stewart_rig::step_loop;
 use stewart_sim::actuator::PaperActuatorParameters;
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
 use stewart_sim::mechanics::Mechanics;
-use stewart_sim::plant::{Actuators, HydraulicPlant, PaperPlant};
+use stewart_sim::plant::{Actuators, HydraulicPlant, PaperPlant, PlantTruth};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
 use stewart_sim::rig::SimRig;
 use stewart_sim::sensor::SensorSettings;
 
+use crate::recording::{
+    self, ControlRecorder, FirstError, RecordingOptions, RerunTarget, TruthRecorder,
+};
 use crate::scenario::{ActuatorKind, ControllerKind, MechanicsKind, Scenario};
 pub use metrics::Metrics;
 
@@ -30,23 +35,46 @@ pub use metrics::Metrics;
 /// short enough to catch a hung controller.
 const SIMULATION_DEADLINE: f64 = 1.0;
 
-/// Shows progress on a terminal and counts periods for the progress bar.
+/// Shows progress on a terminal and passes each period to the recorder.
 struct Progress {
     bar: indicatif::ProgressBar,
     every: usize,
     count: usize,
+    recorder: Option<ControlRecorder>,
 }
 
 impl Observer for Progress {
-    fn on_period(&mut self, _: &SensorSample, _: &Reference, _: &ValveCommand, _: &dyn Controller) {
+    fn on_period(
+        &mut self,
+        sample: &SensorSample,
+        reference: &Reference,
+        command: &ValveCommand,
+        controller: &dyn Controller,
+    ) {
         self.count += 1;
         if self.count.is_multiple_of(self.every) {
             self.bar.set_position(self.count as u64);
         }
+        if let Some(r) = &mut self.recorder {
+            r.on_period(sample, reference, command, controller);
+        }
+    }
+
+    fn on_parking(&mut self, sample: &SensorSample, command: &ValveCommand) {
+        if let Some(r) = &mut self.recorder {
+            r.on_parking(sample, command);
+        }
+    }
+
+    fn on_event(&mut self, event: &SafetyEvent) {
+        if let Some(r) = &mut self.recorder {
+            r.on_event(event);
+        }
     }
 }
 
-/// Runs `scenario`, writes `metrics.json` and `timeseries.csv` into `out`.
+/// Runs `scenario`, writes `metrics.json` and `timeseries.csv` into `out`,
+/// and records it for Rerun when `recording` says so.
 ///
 /// # Errors
 /// When the plant cannot be built or the outputs cannot be written; a fault
@@ -56,34 +84,40 @@ pub fn run_scenario(
     out: &Path,
     stop: &AtomicBool,
     quiet: bool,
+    recording: Option<&RecordingOptions>,
 ) -> Result<Metrics> {
+    let run = Run {
+        scenario,
+        out,
+        stop,
+        quiet,
+        recording,
+    };
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let start = scenario.trajectory.pose(&scenario.geometry, 0.0);
     match scenario.mechanics {
         MechanicsKind::Rapier => run_on(
-            scenario,
+            &run,
             RapierMechanics::at_pose(&scenario.geometry, &start, RapierSettings::default()),
-            out,
-            stop,
-            quiet,
         ),
         MechanicsKind::Analytic => run_on(
-            scenario,
+            &run,
             AnalyticMechanics::at_pose(&scenario.geometry, &start, AnalyticSettings::default()),
-            out,
-            stop,
-            quiet,
         ),
     }
 }
 
-fn run_on<M: Mechanics>(
-    scenario: &Scenario,
-    mechanics: M,
-    out: &Path,
-    stop: &AtomicBool,
+/// One run's inputs.
+struct Run<'a> {
+    scenario: &'a Scenario,
+    out: &'a Path,
+    stop: &'a AtomicBool,
     quiet: bool,
-) -> Result<Metrics> {
+    recording: Option<&'a RecordingOptions>,
+}
+
+fn run_on<M: Mechanics>(run: &Run, mechanics: M) -> Result<Metrics> {
+    let scenario = run.scenario;
     let g = &scenario.geometry;
     let sensors = SensorSettings {
         noise_volts: scenario.sensor_noise,
@@ -102,7 +136,8 @@ fn run_on<M: Mechanics>(
                 scenario.period,
             )?;
             let sim = SimRig::new(plant, g, scenario.newtons_per_volt);
-            run_rig(scenario, sim, out, stop, quiet)
+            let stiffness = Vector6::repeat(PaperActuatorParameters::default().stiffness);
+            run_rig(run, sim, move |_| stiffness)
         }
         ActuatorKind::Hydraulic(parameters) => {
             let (plant, _) = HydraulicPlant::settled_hydraulic(
@@ -113,23 +148,48 @@ fn run_on<M: Mechanics>(
                 scenario.period,
             )?;
             let sim = SimRig::new(plant, g, parameters.valve.amplifier_gain);
-            run_rig(scenario, sim, out, stop, quiet)
+            run_rig(run, sim, |t: &PlantTruth| {
+                t.hydraulics.map_or(Vector6::zeros(), |h| h.stiffness)
+            })
         }
     }
 }
 
+/// Runs the rig `sim`; `stiffness` gives the plant's true leg stiffness
+/// [N/m] from its truth, for the recording.
 fn run_rig<M: Mechanics, A: Actuators>(
-    scenario: &Scenario,
+    run: &Run,
     mut sim: SimRig<M, A>,
-    out: &Path,
-    stop: &AtomicBool,
-    quiet: bool,
+    stiffness: impl Fn(&PlantTruth) -> Vector6<f64> + 'static,
 ) -> Result<Metrics> {
+    let scenario = run.scenario;
     let g = &scenario.geometry;
     sim.record_truth();
     for f in &scenario.faults {
-        sim.schedule_sensor_fault(f.at, f.fault);
+        sim.schedule_fault(f.at, f.fault)?;
     }
+    let errors = FirstError::default();
+    let stream = match run.recording {
+        Some(options) => {
+            let stream = recording::open(&options.target, &scenario.name)?;
+            let mut truth = TruthRecorder::new(
+                &stream,
+                &scenario.urdf,
+                g,
+                &scenario.trajectory,
+                options.rate,
+                errors.clone(),
+            )?;
+            sim.on_truth(move |t| truth.record(t, &stiffness(t)));
+            let control = ControlRecorder::new(&stream, options.rate, errors.clone())?;
+            Some((stream, control))
+        }
+        None => None,
+    };
+    let (stream, control) = match stream {
+        Some((s, c)) => (Some(s), Some(c)),
+        None => (None, None),
+    };
     let mut rig = Supervisor::new(sim, SafetyConfig::default());
     let mut nominal = RigidBodyModel::new(g.clone());
     if !scenario.payload_known {
@@ -167,7 +227,7 @@ fn run_rig<M: Mechanics, A: Actuators>(
         }
     };
     let total = (scenario.duration / scenario.period).round() as u64;
-    let bar = if quiet {
+    let bar = if run.quiet {
         indicatif::ProgressBar::hidden()
     } else {
         indicatif::ProgressBar::new(total)
@@ -182,6 +242,7 @@ fn run_rig<M: Mechanics, A: Actuators>(
         bar,
         every: 100,
         count: 0,
+        recorder: control,
     };
     let reference = |t: f64| scenario.trajectory.reference(g, t);
     let wall = Instant::now();
@@ -192,14 +253,30 @@ fn run_rig<M: Mechanics, A: Actuators>(
         duration: scenario.duration,
         deadline: Some(SIMULATION_DEADLINE.max(scenario.period)),
     };
-    let report = run(
+    let report = step_loop::run(
         &mut rig,
         &mut BoxedController(controller.as_mut()),
         &reference,
         &config,
-        stop,
+        run.stop,
         &mut progress,
-    )?;
+    );
+    // However the loop ended, what was recorded is flushed first.
+    if let Some(stream) = &stream {
+        let path = match &run
+            .recording
+            .expect("recording options with a stream")
+            .target
+        {
+            RerunTarget::Save(p) => Some(p.as_path()),
+            _ => None,
+        };
+        recording::finish(stream, path)?;
+        if let Some(e) = errors.borrow().as_ref() {
+            anyhow::bail!("recording: {e}");
+        }
+    }
+    let report = report?;
     let wall_time = wall.elapsed().as_secs_f64();
     progress.bar.finish_and_clear();
     let metrics = Metrics::compute(
@@ -209,7 +286,7 @@ fn run_rig<M: Mechanics, A: Actuators>(
         rig.saturated_periods(),
         wall_time,
     );
-    metrics.write(out, scenario, rig.inner().truth_log())?;
+    metrics.write(run.out, scenario, rig.inner().truth_log())?;
     Ok(metrics)
 }
 

@@ -28,6 +28,23 @@ pub struct ScenarioFile {
     /// Pass criteria.
     #[serde(default)]
     pub criteria: Option<CriteriaSection>,
+    /// The sweep `stewart sweep` runs when given no `--vary`.
+    #[serde(default)]
+    pub sweep: Option<SweepSection>,
+}
+
+/// `[sweep]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSection {
+    /// Varied figures, `NAME=FROM..TO:COUNT` each, as `--vary` takes them.
+    pub vary: Vec<String>,
+    /// Seeded uniform samples instead of the grid.
+    #[serde(default)]
+    pub monte_carlo: Option<usize>,
+    /// Seed of the Monte Carlo draw. Default 0.
+    #[serde(default)]
+    pub seed: Option<u64>,
 }
 
 /// `[scenario]`.
@@ -132,6 +149,10 @@ pub struct TrajectorySection {
     /// Step rise time [s] (step). Default 0.5.
     #[serde(default)]
     pub rise_s: Option<f64>,
+    /// Pose file, relative to the scenario file (csv): columns `time_s,
+    /// x_mm, y_mm, z_mm, roll_deg, pitch_deg, yaw_deg`, evenly spaced.
+    #[serde(default)]
+    pub file: Option<String>,
 }
 
 /// `[controller]`.
@@ -179,16 +200,25 @@ pub struct SensorSection {
 pub struct FaultSection {
     /// When [s].
     pub at_s: f64,
-    /// `"sensor-freeze"`, `"sensor-offset"` or `"sensor-dropout"`.
+    /// `"sensor-freeze"`, `"sensor-offset"`, `"sensor-dropout"`,
+    /// `"stuck-valve"`, `"leaking-leg"` or `"supply-drop"`.
     pub kind: String,
-    /// Leg number 1…6.
-    pub leg: usize,
+    /// Leg number 1…6 (all but supply-drop).
+    #[serde(default)]
+    pub leg: Option<usize>,
     /// Offset [mm] (sensor-offset).
     #[serde(default)]
     pub offset_mm: Option<f64>,
     /// Samples lost (sensor-dropout).
     #[serde(default)]
     pub samples: Option<usize>,
+    /// Extra leakage across the piston at 40 °C [mL/min per MPa]
+    /// (leaking-leg).
+    #[serde(default)]
+    pub leakage_ml_per_min_per_mpa: Option<f64>,
+    /// New supply pressure setting, gauge [MPa] (supply-drop).
+    #[serde(default)]
+    pub pressure_mpa: Option<f64>,
 }
 
 /// `[criteria]`.
@@ -225,4 +255,8 @@ pub struct CriteriaSection {
     /// Whether a supervisor fault is expected (fault scenarios). Default false.
     #[serde(default)]
     pub expect_supervisor_fault: Option<bool>,
+    /// Least time the pump must run at its full flow [s] (flow-limited
+    /// scenarios, hydraulic plants).
+    #[serde(default)]
+    pub min_pump_saturated_s: Option<f64>,
 }

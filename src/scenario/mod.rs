@@ -1,7 +1,9 @@
 //! Scenarios: the TOML file in user units ([`file`]), checked and converted
 //! into an SI [`Scenario`] before anything runs.
 
+pub mod faults;
 pub mod file;
+pub mod poses;
 pub mod vary;
 
 use std::path::{Path, PathBuf};
@@ -51,14 +53,7 @@ pub enum ControllerKind {
     AdaptiveBackstepping,
 }
 
-/// A fault at a time.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TimedFault {
-    /// When [s].
-    pub at: f64,
-    /// What.
-    pub fault: stewart_sim::sensor::SensorFault,
-}
+pub use faults::TimedFault;
 
 /// Pass criteria, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,6 +68,8 @@ pub struct Criteria {
     pub no_supervisor_fault: bool,
     /// A supervisor fault is expected.
     pub expect_supervisor_fault: bool,
+    /// Least time at full pump flow [s].
+    pub min_pump_saturated: Option<f64>,
     /// Largest settling time after the step's end [s], with its band [m].
     pub settling: Option<(f64, f64)>,
     /// Largest RMS translation error of the platform over the window [m].
@@ -96,6 +93,8 @@ pub struct Scenario {
     pub geometry: Geometry,
     /// The rig as its model file has it (rated payload).
     pub rated_geometry: Geometry,
+    /// The model file's text, for the recorder's shapes.
+    pub urdf: String,
     /// Mechanics.
     pub mechanics: MechanicsKind,
     /// Actuators.
@@ -125,6 +124,19 @@ pub struct Scenario {
     pub faults: Vec<TimedFault>,
     /// Criteria.
     pub criteria: Criteria,
+    /// The file's own sweep.
+    pub sweep: SweepSpec,
+}
+
+/// A sweep declared in the scenario file (`[sweep]`).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SweepSpec {
+    /// `NAME=FROM..TO:COUNT` per varied figure, checked.
+    pub vary: Vec<String>,
+    /// Monte Carlo samples instead of the grid.
+    pub monte_carlo: Option<usize>,
+    /// Seed of the draw.
+    pub seed: u64,
 }
 
 /// An error about field `field` with value `value` of the file at `path`.
@@ -233,6 +245,7 @@ impl Scenario {
                 .map(|m| path.parent().unwrap_or(Path::new(".")).join(m)),
         };
         let mut geometry = model.load()?;
+        let urdf = model.urdf_text()?;
         let rated_geometry = geometry.clone();
         let mut payload_known = true;
         if let Some(payload) = &raw.payload {
@@ -365,54 +378,13 @@ impl Scenario {
             ));
         }
         let sensor_delay = sensors.and_then(|s| s.delay_samples).unwrap_or(0);
-        let mut faults = Vec::new();
-        for (i, f) in raw.faults.iter().enumerate() {
-            let field = |name: &str| format!("faults[{i}].{name}");
-            if !(f.at_s.is_finite() && (0.0..duration).contains(&f.at_s)) {
-                return Err(bad(p, &field("at_s"), f.at_s, "must lie within the run"));
-            }
-            if !(1..=6).contains(&f.leg) {
-                return Err(bad(p, &field("leg"), f.leg, "must be 1…6"));
-            }
-            let leg = f.leg - 1;
-            let fault = match f.kind.as_str() {
-                "sensor-freeze" => stewart_sim::sensor::SensorFault::Freeze { leg },
-                "sensor-dropout" => {
-                    let samples = f.samples.ok_or_else(|| {
-                        bad(
-                            p,
-                            &field("samples"),
-                            "missing",
-                            "sensor-dropout needs samples",
-                        )
-                    })?;
-                    stewart_sim::sensor::SensorFault::Dropout { leg, samples }
-                }
-                "sensor-offset" => {
-                    let mm = f.offset_mm.ok_or_else(|| {
-                        bad(
-                            p,
-                            &field("offset_mm"),
-                            "missing",
-                            "sensor-offset needs offset_mm",
-                        )
-                    })?;
-                    stewart_sim::sensor::SensorFault::Offset {
-                        leg,
-                        offset: mm * 1e-3,
-                    }
-                }
-                other => {
-                    return Err(bad(
-                        p,
-                        &field("kind"),
-                        format!("{other:?}"),
-                        "expected \"sensor-freeze\", \"sensor-offset\" or \"sensor-dropout\"",
-                    ));
-                }
-            };
-            faults.push(TimedFault { at: f.at_s, fault });
-        }
+        let hydraulic = matches!(actuator, ActuatorKind::Hydraulic(_));
+        let faults = raw
+            .faults
+            .iter()
+            .enumerate()
+            .map(|(i, f)| faults::parse(p, i, f, duration, hydraulic))
+            .collect::<Result<Vec<_>>>()?;
         let c = raw.criteria.as_ref();
         let mm = |v: Option<f64>, field: &str| -> Result<Option<f64>> {
             v.map(|x| positive(p, field, x).map(|x| x * 1e-3))
@@ -430,6 +402,10 @@ impl Scenario {
             window_start: c.and_then(|c| c.window_start_s).unwrap_or(0.0),
             no_supervisor_fault: c.and_then(|c| c.no_supervisor_fault).unwrap_or(true),
             expect_supervisor_fault: c.and_then(|c| c.expect_supervisor_fault).unwrap_or(false),
+            min_pump_saturated: c
+                .and_then(|c| c.min_pump_saturated_s)
+                .map(|v| positive(p, "criteria.min_pump_saturated_s", v))
+                .transpose()?,
             rms_translation_error: mm(
                 c.and_then(|c| c.rms_translation_error_mm),
                 "criteria.rms_translation_error_mm",
@@ -450,6 +426,14 @@ impl Scenario {
                 )),
             },
         };
+        if criteria.min_pump_saturated.is_some() && !hydraulic {
+            return Err(bad(
+                p,
+                "criteria.min_pump_saturated_s",
+                criteria.min_pump_saturated.unwrap_or(0.0),
+                "needs plant.actuator = \"hydraulic\"",
+            ));
+        }
         if !(0.0..duration).contains(&criteria.window_start) {
             return Err(bad(
                 p,
@@ -459,6 +443,29 @@ impl Scenario {
             ));
         }
         check_envelope(p, &geometry, &trajectory, duration)?;
+        let sweep = match &raw.sweep {
+            None => SweepSpec::default(),
+            Some(w) => {
+                for (i, v) in w.vary.iter().enumerate() {
+                    vary::parse_range(v).map_err(|e| {
+                        bad(
+                            p,
+                            &format!("sweep.vary[{i}]"),
+                            format!("{v:?}"),
+                            &e.to_string(),
+                        )
+                    })?;
+                }
+                if w.monte_carlo == Some(0) {
+                    return Err(bad(p, "sweep.monte_carlo", 0, "must be at least 1"));
+                }
+                SweepSpec {
+                    vary: w.vary.clone(),
+                    monte_carlo: w.monte_carlo,
+                    seed: w.seed.unwrap_or(0),
+                }
+            }
+        };
         Ok(Self {
             path: path.to_owned(),
             name: s.name.clone(),
@@ -466,6 +473,7 @@ impl Scenario {
             seed: s.seed,
             geometry,
             rated_geometry,
+            urdf,
             mechanics,
             actuator,
             period,
@@ -480,6 +488,7 @@ impl Scenario {
             dropout,
             faults,
             criteria,
+            sweep,
         })
     }
 }
@@ -527,11 +536,29 @@ fn trajectory(p: &Path, t: &file::TrajectorySection, duration: f64) -> Result<Tr
                 rise,
             })
         }
+        "csv" => {
+            let name = t
+                .file
+                .as_ref()
+                .ok_or_else(|| bad(p, "trajectory.file", "missing", "kind \"csv\" needs file"))?;
+            let file = p.parent().unwrap_or(Path::new(".")).join(name);
+            let table = poses::load(&file)
+                .map_err(|e| bad(p, "trajectory.file", format!("{name:?}"), &format!("{e:#}")))?;
+            if table.end() + 1e-9 < duration {
+                return Err(bad(
+                    p,
+                    "scenario.duration_s",
+                    duration,
+                    &format!("the pose file {name:?} ends at {} s", table.end()),
+                ));
+            }
+            Ok(Trajectory::Table(std::sync::Arc::new(table)))
+        }
         other => Err(bad(
             p,
             "trajectory.kind",
             format!("{other:?}"),
-            "expected \"table2-circle\", \"axis-sine\" or \"step\"",
+            "expected \"table2-circle\", \"axis-sine\", \"step\" or \"csv\"",
         )),
     }
 }

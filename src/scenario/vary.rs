@@ -1,7 +1,7 @@
 //! Changing one figure of a checked scenario, for sweeps: the result is
 //! checked again (ranges, workspace, acceleration envelope).
 
-use anyhow::{Result, bail};
+use anyhow::{Result, anyhow, bail};
 use stewart_control::trajectory::Trajectory;
 
 use super::{Scenario, check_envelope};
@@ -17,6 +17,51 @@ pub const VARIABLES: [(&str, &str); 5] = [
     ),
     ("noise_v", "sensor noise [V]"),
 ];
+
+/// One varied figure: `count` values from `from` to `to`.
+pub struct Range {
+    /// The figure's name (see [`VARIABLES`]).
+    pub name: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values (grid).
+    pub count: usize,
+}
+
+/// `NAME=FROM..TO:COUNT`.
+///
+/// # Errors
+/// Text that does not follow the form, or a name not in [`VARIABLES`].
+pub fn parse_range(text: &str) -> Result<Range> {
+    let err = || anyhow!("--vary {text}: expected NAME=FROM..TO:COUNT, e.g. payload_kg=0..500:6");
+    let (name, rest) = text.split_once('=').ok_or_else(err)?;
+    let (span, count) = rest.split_once(':').ok_or_else(err)?;
+    let (from, to) = span.split_once("..").ok_or_else(err)?;
+    let (from, to): (f64, f64) = (
+        from.trim().parse().map_err(|_| err())?,
+        to.trim().parse().map_err(|_| err())?,
+    );
+    let count: usize = count.trim().parse().map_err(|_| err())?;
+    if count == 0 || !from.is_finite() || !to.is_finite() {
+        return Err(err());
+    }
+    let name = name.trim();
+    if !VARIABLES.iter().any(|(n, _)| *n == name) {
+        let known: Vec<&str> = VARIABLES.iter().map(|(n, _)| *n).collect();
+        bail!(
+            "--vary {text}: unknown figure {name:?}, expected one of {}",
+            known.join(", ")
+        );
+    }
+    Ok(Range {
+        name: name.to_string(),
+        from,
+        to,
+        count,
+    })
+}
 
 impl Scenario {
     /// This scenario with `name` set to `value` (units as in [`VARIABLES`]).

@@ -12,5 +12,6 @@ pub mod computed_torque;
 pub mod estimator;
 pub mod jet;
 pub mod pid;
+pub mod pose_table;
 pub mod projection;
 pub mod trajectory;

@@ -8,11 +8,12 @@ use stewart_model::pose::Pose;
 use stewart_rig::controller::Reference;
 
 use crate::jet::Jet;
+use crate::pose_table::PoseTable;
 
 /// A reference motion, as offsets `[x, y, z, roll, pitch, yaw]` ([m], [rad])
 /// from the neutral pose (rotation composed as in [`Pose::offset_by`]:
 /// `R = Rz(yaw)·Ry(pitch)·Rx(roll)·R_neutral`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Trajectory {
     /// Table 2 of the seed paper: surge `r cos(f t)`, sway `r sin(f t)`, heave
     /// rising by `h` and back as `base + h sin²(π t / duration)`; the motion
@@ -62,6 +63,8 @@ pub enum Trajectory {
         /// Blend-in time from rest [s].
         blend: f64,
     },
+    /// A recorded motion (a CSV of poses), C⁴ through its samples.
+    Table(std::sync::Arc<PoseTable>),
 }
 
 /// `0 → 1` over `[0, length]` with its first four derivatives zero at both
@@ -97,8 +100,9 @@ impl Trajectory {
     /// The offset from neutral at time `t`, with its derivatives.
     pub fn offset(&self, t: Jet) -> [Jet; 6] {
         let zero = Jet::constant(0.0);
-        match *self {
-            Trajectory::Table2Circle {
+        match self {
+            Trajectory::Table(table) => table.offset(t),
+            &Trajectory::Table2Circle {
                 radius,
                 frequency,
                 heave,
@@ -112,7 +116,7 @@ impl Trajectory {
                 let z = Jet::constant(heave_base) + bump * bump * w * heave;
                 [cos * w * radius, sin * w * radius, z, zero, zero, zero]
             }
-            Trajectory::Step {
+            &Trajectory::Step {
                 axis,
                 amplitude,
                 start,
@@ -122,7 +126,7 @@ impl Trajectory {
                 o[axis] = blend(t - Jet::constant(start), rise) * amplitude;
                 o
             }
-            Trajectory::AxisSine {
+            &Trajectory::AxisSine {
                 axis,
                 amplitude,
                 frequency,

@@ -9,7 +9,7 @@ use stewart_model::pose::{Pose, Twist};
 
 use crate::actuator::{PaperActuator, PaperActuatorParameters};
 use crate::error::SimError;
-use crate::hydraulics::{HydraulicActuators, HydraulicParameters, HydraulicTruth};
+use crate::hydraulics::{HydraulicActuators, HydraulicFault, HydraulicParameters, HydraulicTruth};
 use crate::mechanics::{LegDrive, LegMotion, Mechanics};
 use crate::pressure_sensor::{PressureSample, PressureSensors};
 use crate::sensor::{LegSample, LegSensors, SensorSettings};
@@ -66,6 +66,9 @@ pub trait Actuators {
 
     /// The hydraulic state, where there is one.
     fn hydraulics(&self, legs: &LegMotion) -> Option<HydraulicTruth>;
+
+    /// Injects a hydraulic fault; false where there are no hydraulics.
+    fn inject(&mut self, fault: &HydraulicFault) -> bool;
 }
 
 impl Actuators for PaperActuator {
@@ -102,6 +105,10 @@ impl Actuators for PaperActuator {
     fn hydraulics(&self, _legs: &LegMotion) -> Option<HydraulicTruth> {
         None
     }
+
+    fn inject(&mut self, _fault: &HydraulicFault) -> bool {
+        false
+    }
 }
 
 impl Actuators for HydraulicActuators {
@@ -137,6 +144,11 @@ impl Actuators for HydraulicActuators {
 
     fn hydraulics(&self, legs: &LegMotion) -> Option<HydraulicTruth> {
         Some(self.truth(legs))
+    }
+
+    fn inject(&mut self, fault: &HydraulicFault) -> bool {
+        HydraulicActuators::inject(self, fault);
+        true
     }
 }
 

@@ -9,9 +9,22 @@ use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity};
 use stewart_rig::sample::{SensorSample, ValveCommand};
 
 use crate::actuator::PaperActuator;
+use crate::hydraulics::HydraulicFault;
 use crate::mechanics::Mechanics;
 use crate::plant::{Actuators, Plant, PlantTruth};
 use crate::sensor::SensorFault;
+
+/// A fault a scenario injects at a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PlantFault {
+    /// In the sensor chain.
+    Sensor(SensorFault),
+    /// In the hydraulics (hydraulic plants only).
+    Hydraulic(HydraulicFault),
+}
+
+/// Called with the truth after every period.
+type TruthHook = Box<dyn FnMut(&PlantTruth)>;
 
 /// Full scale of the D/A [V].
 pub const MAX_VOLTS: f64 = 10.0;
@@ -27,8 +40,9 @@ pub struct SimRig<M: Mechanics, A: Actuators = PaperActuator> {
     length_min: [f64; 6],
     length_max: [f64; 6],
     extremes: Option<(Vector6<f64>, Vector6<f64>)>,
-    scheduled: Vec<(f64, SensorFault)>,
+    scheduled: Vec<(f64, PlantFault)>,
     truth_log: Option<Vec<PlantTruth>>,
+    truth_hook: Option<TruthHook>,
 }
 
 impl<M: Mechanics, A: Actuators> SimRig<M, A> {
@@ -44,6 +58,7 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
             extremes: None,
             scheduled: Vec::new(),
             truth_log: None,
+            truth_hook: None,
         }
     }
 
@@ -59,14 +74,34 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
         self.extremes
     }
 
-    /// Schedules a sensor fault at simulated time `at` [s].
-    pub fn schedule_sensor_fault(&mut self, at: f64, fault: SensorFault) {
+    /// Schedules a fault at simulated time `at` [s].
+    ///
+    /// # Errors
+    /// [`RigError::Hardware`] for a hydraulic fault on a plant without
+    /// hydraulics.
+    pub fn schedule_fault(&mut self, at: f64, fault: PlantFault) -> Result<(), RigError> {
+        if let PlantFault::Hydraulic(h) = &fault {
+            // A paper-model plant has no hydraulics to fault.
+            if self.plant.truth().hydraulics.is_none() {
+                return Err(RigError::Hardware {
+                    message: format!("{h:?} needs a hydraulic plant"),
+                    severity: Severity::Stop,
+                });
+            }
+        }
         self.scheduled.push((at, fault));
+        Ok(())
     }
 
     /// Keeps the truth of every period from now on, for metrics.
     pub fn record_truth(&mut self) {
         self.truth_log.get_or_insert_with(Vec::new);
+    }
+
+    /// Calls `hook` with the truth after every period (a recorder streaming
+    /// the run).
+    pub fn on_truth(&mut self, hook: impl FnMut(&PlantTruth) + 'static) {
+        self.truth_hook = Some(Box::new(hook));
     }
 
     /// The truth of every period since [`SimRig::record_truth`].
@@ -167,9 +202,15 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
         })?;
         let truth = self.plant.truth();
         let q = truth.legs.length;
+        let plant = &mut self.plant;
         self.scheduled.retain(|(at, fault)| {
             if truth.time + 1e-12 >= *at {
-                self.plant.sensors_mut().inject(*fault);
+                match fault {
+                    PlantFault::Sensor(f) => plant.sensors_mut().inject(*f),
+                    PlantFault::Hydraulic(f) => {
+                        plant.actuators_mut().inject(f);
+                    }
+                }
                 false
             } else {
                 true
@@ -177,6 +218,9 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
         });
         if let Some(log) = &mut self.truth_log {
             log.push(truth);
+        }
+        if let Some(hook) = &mut self.truth_hook {
+            hook(&truth);
         }
         self.extremes = Some(match self.extremes {
             None => (q, q),

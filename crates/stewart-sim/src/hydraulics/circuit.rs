@@ -27,6 +27,7 @@
 
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3, Vector6};
 
+use super::fault::HydraulicFault;
 use super::oil::ATMOSPHERIC_PRESSURE;
 use super::orifice;
 use super::parameters::HydraulicParameters;
@@ -55,6 +56,8 @@ pub struct HydraulicTruth {
     pub leakage: Vector6<f64>,
     /// Pump flow [m³/s].
     pub pump_flow: f64,
+    /// The pump's full flow [m³/s].
+    pub pump_flow_limit: f64,
     /// Relief flow [m³/s].
     pub relief_flow: f64,
     /// Oil temperature [°C].
@@ -114,6 +117,8 @@ pub struct HydraulicActuators {
     pump_flow: f64,
     relief_flow: f64,
     spool_step: Option<(f64, SpoolStep)>,
+    stuck: [bool; 6],
+    extra_leakage: [f64; 6],
 }
 
 impl HydraulicActuators {
@@ -153,6 +158,8 @@ impl HydraulicActuators {
             pump_flow: 0.0,
             relief_flow: 0.0,
             spool_step: None,
+            stuck: [false; 6],
+            extra_leakage: [0.0; 6],
         };
         let p = parameters;
         let pt = ATMOSPHERIC_PRESSURE;
@@ -234,6 +241,22 @@ impl HydraulicActuators {
     /// The parameters.
     pub fn parameters(&self) -> &HydraulicParameters {
         &self.parameters
+    }
+
+    /// Injects `fault` from now on.
+    pub fn inject(&mut self, fault: &HydraulicFault) {
+        match *fault {
+            HydraulicFault::StuckValve { leg } => {
+                self.stuck[leg] = true;
+                self.spool_rate[leg] = 0.0;
+            }
+            HydraulicFault::LeakingLeg { leg, conductance } => {
+                self.extra_leakage[leg] += conductance;
+            }
+            HydraulicFault::SupplyDrop { pressure } => {
+                self.parameters.supply.pressure = pressure;
+            }
+        }
     }
 
     /// Sets the oil temperature [°C]; viscosity, leakage and viscous
@@ -357,7 +380,7 @@ impl HydraulicActuators {
     fn substep(&mut self, current: &Vector6<f64>, lengths: &Vector6<f64>, h: f64) {
         let p = self.parameters;
         let (_, spool_step) = self.spool_step.expect("set in advance");
-        for i in 0..6 {
+        for i in (0..6).filter(|i| !self.stuck[*i]) {
             spool_step.advance(
                 &mut self.spool[i],
                 &mut self.spool_rate[i],
@@ -461,7 +484,7 @@ impl HydraulicActuators {
         let (q_sb, s_sb) = land(open_n, ps - pb);
         let (q_at, s_at) = land(out_a, pa - pt);
         let (q_bt, s_bt) = land(out_b, pb - pt);
-        let g_in = cyl.internal_leakage / self.viscosity_ratio;
+        let g_in = (cyl.internal_leakage + self.extra_leakage[i]) / self.viscosity_ratio;
         let g_ext = cyl.external_leakage / self.viscosity_ratio;
         let q_ab = g_in * (pa - pb);
         let q_ext = g_ext * (pb - pt);
@@ -504,11 +527,12 @@ impl HydraulicActuators {
             leakage: Vector6::from_fn(|i, _| {
                 let c = &self.parameters.cylinder;
                 let (pa, pb) = (self.pressure_a[i], self.pressure_b[i]);
-                (c.internal_leakage * (pa - pb).abs()
+                ((c.internal_leakage + self.extra_leakage[i]) * (pa - pb).abs()
                     + c.external_leakage * (pb - ATMOSPHERIC_PRESSURE))
                     / self.viscosity_ratio
             }),
             pump_flow: self.pump_flow,
+            pump_flow_limit: self.parameters.supply.pump_flow,
             relief_flow: self.relief_flow,
             temperature: self.parameters.temperature,
         }

@@ -8,6 +8,7 @@
 
 pub mod circuit;
 pub mod cylinder;
+pub mod fault;
 pub mod friction;
 pub mod oil;
 pub mod orifice;
@@ -17,4 +18,5 @@ pub mod supply;
 pub mod valve;
 
 pub use circuit::{HydraulicActuators, HydraulicTruth, OilInventory};
+pub use fault::HydraulicFault;
 pub use parameters::{HydraulicParameters, HydraulicsFileError};

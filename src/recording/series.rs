@@ -1,0 +1,282 @@
+//! What a run logs as it goes, decimated to the display rate of simulated
+//! time: the truth after each period (scene, lengths, forces, pressures,
+//! true parameters) and the control side (references, errors, commands,
+//! controller signals, supervisor events).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use anyhow::Result;
+use nalgebra::Vector6;
+use rerun::RecordingStream;
+use stewart_control::trajectory::Trajectory;
+use stewart_model::geometry::Geometry;
+use stewart_rig::prelude::*;
+use stewart_sim::plant::PlantTruth;
+
+use super::TIMELINE;
+use super::scene::Scene;
+
+/// The first logging error, kept for the runner to report after the run
+/// (the hooks that log cannot return one).
+pub type FirstError = Rc<RefCell<Option<String>>>;
+
+fn keep(first: &FirstError, result: Result<()>) {
+    if let Err(e) = result {
+        first.borrow_mut().get_or_insert_with(|| format!("{e:#}"));
+    }
+}
+
+/// Logs at most once per `1/rate` of simulated time.
+#[derive(Debug, Clone, Copy)]
+struct Decimator {
+    interval: f64,
+    next: f64,
+}
+
+impl Decimator {
+    fn new(rate: f64) -> Self {
+        Self {
+            interval: 1.0 / rate,
+            next: 0.0,
+        }
+    }
+
+    fn due(&mut self, time: f64) -> bool {
+        // Half a microsecond of slack absorbs the rounding of summed
+        // periods, both in the test and in the next slot's index (without it
+        // 1.8999999 s falls in slot 113 and 1.901 s is logged again).
+        let slack = 5e-7;
+        if time + slack >= self.next {
+            self.next = ((time + slack) / self.interval).floor() * self.interval + self.interval;
+            true
+        } else {
+            false
+        }
+    }
+}
+
+fn six(stream: &RecordingStream, entity: &str, values: &Vector6<f64>) -> Result<()> {
+    stream.log(entity, &rerun::Scalars::new(values.iter().copied()))?;
+    Ok(())
+}
+
+/// Names the six series of each per-leg entity once.
+fn name_series(stream: &RecordingStream, entities: &[&str]) -> Result<()> {
+    let names: Vec<String> = (1..=6).map(|i| format!("leg {i}")).collect();
+    for e in entities {
+        stream.log_static(*e, &rerun::SeriesLines::new().with_names(names.clone()))?;
+    }
+    Ok(())
+}
+
+/// The plant side: called with the truth after every period.
+pub struct TruthRecorder {
+    stream: RecordingStream,
+    scene: Scene,
+    trajectory: Trajectory,
+    geometry: Geometry,
+    decimator: Decimator,
+    true_mass: f64,
+    errors: FirstError,
+}
+
+impl TruthRecorder {
+    /// A recorder at `rate` [Hz] of simulated time; `true_mass` [kg] is the
+    /// platform with its payload, the figure the adaptive controller's mass
+    /// estimate aims at.
+    ///
+    /// # Errors
+    /// When the scene cannot be logged.
+    pub fn new(
+        stream: &RecordingStream,
+        urdf: &str,
+        geometry: &Geometry,
+        trajectory: &Trajectory,
+        rate: f64,
+        errors: FirstError,
+    ) -> Result<Self> {
+        let scene = Scene::new(stream, urdf, geometry)?;
+        name_series(
+            stream,
+            &[
+                "legs/length/actual",
+                "legs/force",
+                "hydraulics/pressure_a",
+                "hydraulics/pressure_b",
+                "truth/stiffness",
+            ],
+        )?;
+        Ok(Self {
+            stream: stream.clone(),
+            scene,
+            trajectory: trajectory.clone(),
+            geometry: geometry.clone(),
+            decimator: Decimator::new(rate),
+            true_mass: geometry.platform.mass + geometry.payload.mass,
+            errors,
+        })
+    }
+
+    /// Logs `truth` if it is due; `stiffness` [N/m] is the plant's true leg
+    /// stiffness.
+    pub fn record(&mut self, truth: &PlantTruth, stiffness: &Vector6<f64>) {
+        if !self.decimator.due(truth.time) {
+            return;
+        }
+        let result = self.log(truth, stiffness);
+        keep(&self.errors, result);
+    }
+
+    fn log(&self, truth: &PlantTruth, stiffness: &Vector6<f64>) -> Result<()> {
+        let s = &self.stream;
+        s.set_duration_secs(TIMELINE, truth.time);
+        let desired = self.trajectory.pose(&self.geometry, truth.time);
+        self.scene.log(s, truth, &desired)?;
+        six(s, "legs/length/actual", &truth.legs.length)?;
+        six(s, "legs/force", &truth.leg_forces)?;
+        six(s, "truth/stiffness", stiffness)?;
+        s.log(
+            "truth/payload_mass_estimate_kg",
+            &rerun::Scalars::single(self.true_mass),
+        )?;
+        if let Some(h) = &truth.hydraulics {
+            six(s, "hydraulics/pressure_a", &h.pressure_a)?;
+            six(s, "hydraulics/pressure_b", &h.pressure_b)?;
+            s.log(
+                "hydraulics/supply",
+                &rerun::Scalars::single(h.supply_pressure),
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// The control side: an [`Observer`] of the step loop.
+pub struct ControlRecorder {
+    stream: RecordingStream,
+    decimator: Decimator,
+    errors: FirstError,
+    parked: bool,
+}
+
+impl ControlRecorder {
+    /// A recorder at `rate` [Hz] of simulated time.
+    ///
+    /// # Errors
+    /// When the series names cannot be logged.
+    pub fn new(stream: &RecordingStream, rate: f64, errors: FirstError) -> Result<Self> {
+        name_series(
+            stream,
+            &[
+                "legs/length/desired",
+                "legs/error",
+                "legs/command",
+                "controller/stiffness_estimate",
+            ],
+        )?;
+        Ok(Self {
+            stream: stream.clone(),
+            decimator: Decimator::new(rate),
+            errors,
+            parked: false,
+        })
+    }
+
+    fn log_period(
+        &self,
+        sample: &SensorSample,
+        reference: &Reference,
+        command: &ValveCommand,
+        controller: &dyn Controller,
+    ) -> Result<()> {
+        let s = &self.stream;
+        s.set_duration_secs(TIMELINE, sample.time);
+        six(s, "legs/length/desired", &reference.leg[0])?;
+        six(s, "legs/error", &(reference.leg[0] - sample.leg_length))?;
+        six(s, "legs/command", &command.volts)?;
+        let mut stiffness = Vec::new();
+        for (name, value) in controller.signals().values {
+            if name.ends_with("stiffness_estimate_n_per_m") {
+                stiffness.push(value);
+            } else if !name.ends_with("error_m") {
+                s.log(format!("controller/{name}"), &rerun::Scalars::single(value))?;
+            }
+        }
+        if stiffness.len() == 6 {
+            s.log(
+                "controller/stiffness_estimate",
+                &rerun::Scalars::new(stiffness),
+            )?;
+        }
+        Ok(())
+    }
+}
+
+impl Observer for ControlRecorder {
+    fn on_period(
+        &mut self,
+        sample: &SensorSample,
+        reference: &Reference,
+        command: &ValveCommand,
+        controller: &dyn Controller,
+    ) {
+        if self.decimator.due(sample.time) {
+            let result = self.log_period(sample, reference, command, controller);
+            keep(&self.errors, result);
+        }
+    }
+
+    fn on_parking(&mut self, sample: &SensorSample, command: &ValveCommand) {
+        let s = &self.stream;
+        if !std::mem::replace(&mut self.parked, true) {
+            s.set_duration_secs(TIMELINE, sample.time);
+            let result = s
+                .log(
+                    "supervisor/events",
+                    &rerun::TextLog::new("parking").with_level(rerun::TextLogLevel::WARN),
+                )
+                .map_err(Into::into);
+            keep(&self.errors, result);
+        }
+        if self.decimator.due(sample.time) {
+            s.set_duration_secs(TIMELINE, sample.time);
+            keep(&self.errors, six(s, "legs/command", &command.volts));
+        }
+    }
+
+    fn on_event(&mut self, event: &SafetyEvent) {
+        let s = &self.stream;
+        s.set_duration_secs(TIMELINE, event.time);
+        let result = s
+            .log(
+                "supervisor/events",
+                &rerun::TextLog::new(event.to_string()).with_level(rerun::TextLogLevel::ERROR),
+            )
+            .map_err(Into::into);
+        keep(&self.errors, result);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimator_logs_once_per_interval_of_simulated_time() {
+        // 30 s of 1 kHz periods, the times summed as the plant sums them
+        // (rounding drifts by ~1e-11 s): 60 Hz gives exactly one sample per
+        // 1/60 s slot, 1800 in all, never two in a row.
+        let mut d = Decimator::new(60.0);
+        let mut time = 0.0;
+        let mut due = Vec::new();
+        for _ in 0..30_000 {
+            if d.due(time) {
+                due.push(time);
+            }
+            time += 1e-3;
+        }
+        assert_eq!(due.len(), 1800);
+        assert!(due.windows(2).all(|w| w[1] - w[0] > 0.0155));
+    }
+}

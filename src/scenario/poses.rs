@@ -1,0 +1,74 @@
+//! A pose file for `kind = "csv"`: a header `time_s,x_mm,y_mm,z_mm,roll_deg,
+//! pitch_deg,yaw_deg`, then one evenly spaced row per sample, offsets from
+//! the neutral pose (`R = Rz(yaw)·Ry(pitch)·Rx(roll)`), starting at 0 s.
+
+use std::path::Path;
+
+use anyhow::{Result, anyhow, bail};
+use stewart_control::pose_table::PoseTable;
+
+/// The columns, in order.
+pub const HEADER: [&str; 7] = [
+    "time_s",
+    "x_mm",
+    "y_mm",
+    "z_mm",
+    "roll_deg",
+    "pitch_deg",
+    "yaw_deg",
+];
+
+/// Reads and checks the pose file at `path`.
+///
+/// # Errors
+/// A message with the file, the line and the value: unreadable, a wrong
+/// header, a short row, a value that is not a number, a first time other
+/// than 0, an uneven step.
+pub fn load(path: &Path) -> Result<PoseTable> {
+    let text = std::fs::read_to_string(path).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+    let f = path.display();
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (_, header) = lines.next().ok_or_else(|| anyhow!("{f}: empty"))?;
+    let columns: Vec<&str> = header.split(',').map(str::trim).collect();
+    if columns != HEADER {
+        bail!("{f}:1: header {header:?}, expected {:?}", HEADER.join(","));
+    }
+    let mut samples = Vec::new();
+    for (n, line) in lines {
+        let values: Vec<&str> = line.split(',').map(str::trim).collect();
+        if values.len() != HEADER.len() {
+            bail!(
+                "{f}:{}: {} values, expected {}",
+                n + 1,
+                values.len(),
+                HEADER.len()
+            );
+        }
+        let mut row = [0.0; 7];
+        for (k, (v, name)) in values.iter().zip(HEADER).enumerate() {
+            row[k] = v
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| anyhow!("{f}:{}: {name} = {v:?} is not a number", n + 1))?;
+        }
+        let offset = [
+            row[1] * 1e-3,
+            row[2] * 1e-3,
+            row[3] * 1e-3,
+            row[4].to_radians(),
+            row[5].to_radians(),
+            row[6].to_radians(),
+        ];
+        samples.push((row[0], offset));
+    }
+    if let Some((t0, _)) = samples.first()
+        && *t0 != 0.0
+    {
+        bail!("{f}: the first time_s is {t0}, expected 0");
+    }
+    PoseTable::new(&samples).map_err(|e| anyhow!("{f}: {e}"))
+}
