@@ -3,12 +3,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn stewart(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_stewart"))
-        .args(args)
-        .output()
-        .expect("stewart runs")
-}
+mod common;
+use common::{SHORT_SINE, stderr, stewart, temp_dir};
 
 fn json(output: &Output) -> serde_json::Value {
     assert!(
@@ -19,20 +15,8 @@ fn json(output: &Output) -> serde_json::Value {
     serde_json::from_slice(&output.stdout).expect("valid JSON on stdout")
 }
 
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
 fn reference_rig() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("models/reference-rig.urdf")
-}
-
-/// A fresh directory under the target dir for one test's files.
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 #[test]
@@ -268,24 +252,6 @@ fn write_scenario(dir: &Path, name: &str, text: &str) -> PathBuf {
     std::fs::write(&path, text).unwrap();
     path
 }
-
-const SHORT_SINE: &str = r#"
-[scenario]
-name = "short"
-duration_s = 3.0
-[plant]
-mechanics = "analytic"
-[trajectory]
-kind = "axis-sine"
-axis = "heave"
-amplitude_mm = 20.0
-frequency_hz = 0.5
-blend_s = 1.0
-[controller]
-kind = "pid"
-[criteria]
-rms_leg_error_mm = 1.0
-"#;
 
 #[test]
 fn run_writes_versioned_metrics_and_passes() {

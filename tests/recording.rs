@@ -4,24 +4,17 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+mod common;
+use common::{stewart, temp_dir};
 
 use rerun::StoreKind;
 use rerun::external::re_log_encoding::DecoderApp;
 use rerun::log::{Chunk, LogMsg};
 
-fn stewart(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_stewart"))
-        .args(args)
-        .output()
-        .expect("stewart runs")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// The shared short scenario, 2 s long.
+fn short_sine() -> String {
+    common::SHORT_SINE.replace("duration_s = 3.0", "duration_s = 2.0")
 }
 
 /// What a recording holds: rows per entity on the timeline (static rows
@@ -89,40 +82,41 @@ fn sampled_at(c: &Contents, entity: &str, rate: f64, until: f64) {
     assert!(last >= until - interval - 1e-3, "{entity} ends at {last} s");
 }
 
-const SHORT_SINE: &str = r#"
-[scenario]
-name = "short"
-duration_s = 2.0
-[plant]
-mechanics = "analytic"
-[trajectory]
-kind = "axis-sine"
-axis = "heave"
-amplitude_mm = 20.0
-frequency_hz = 0.5
-blend_s = 1.0
-[controller]
-kind = "pid"
-"#;
-
-#[test]
-fn a_saved_recording_has_the_scene_the_series_and_the_layout() {
-    let dir = temp_dir("rerun_save");
-    let scenario = dir.join("short.toml");
-    std::fs::write(&scenario, SHORT_SINE).unwrap();
-    let rrd = dir.join("short.rrd");
-    let o = stewart(&[
+/// Runs scenario `text` as `name` with `--rerun save=…` and `extra` flags;
+/// returns the exit code, the run's folder and what the recording holds.
+fn record(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, PathBuf, Contents) {
+    let dir = temp_dir(&format!("rerun_{name}"));
+    let scenario = dir.join(format!("{name}.toml"));
+    std::fs::write(&scenario, text).unwrap();
+    let rrd = dir.join(format!("{name}.rrd"));
+    let save = format!("save={}", rrd.display());
+    let out = dir.join("out");
+    let mut args = vec![
         "run",
         scenario.to_str().unwrap(),
         "--out",
-        dir.join("out").to_str().unwrap(),
+        out.to_str().unwrap(),
         "--rerun",
-        &format!("save={}", rrd.display()),
-        "--rerun-rate",
-        "50",
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let c = read(&rrd);
+        &save,
+    ];
+    args.extend_from_slice(extra);
+    let o = stewart(&args);
+    assert!(
+        o.status.code().is_some(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let code = o.status.code();
+    if code != Some(0) {
+        eprintln!("{name}: {}", String::from_utf8_lossy(&o.stderr));
+    }
+    (code, out, read(&rrd))
+}
+
+#[test]
+fn a_saved_recording_has_the_scene_the_series_and_the_layout() {
+    let (code, _, c) = record("save", &short_sine(), &["--rerun-rate", "50"]);
+    assert_eq!(code, Some(0));
     assert!(c.blueprint, "the default layout travels with the file");
     // sim_time, and the SDK's own wall-clock `log_time`.
     assert!(c.timelines.contains("sim_time"), "{:?}", c.timelines);
@@ -171,68 +165,39 @@ fn a_saved_recording_has_the_scene_the_series_and_the_layout() {
 
 #[test]
 fn the_adaptive_controller_records_its_estimates_against_the_truth_and_v() {
-    let dir = temp_dir("rerun_adaptive");
-    let scenario = dir.join("adaptive.toml");
-    std::fs::write(
-        &scenario,
-        SHORT_SINE.replace("kind = \"pid\"", "kind = \"adaptive-backstepping\""),
-    )
-    .unwrap();
-    let rrd = dir.join("adaptive.rrd");
-    let o = stewart(&[
-        "run",
-        scenario.to_str().unwrap(),
-        "--out",
-        dir.join("out").to_str().unwrap(),
-        "--rerun",
-        &format!("save={}", rrd.display()),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let c = read(&rrd);
+    let adaptive = short_sine().replace("kind = \"pid\"", "kind = \"adaptive-backstepping\"");
+    let (code, _, c) = record("adaptive", &adaptive, &[]);
+    assert_eq!(code, Some(0));
     // 2 s at the default 60 Hz.
     for entity in [
         "/controller/lyapunov_measurable",
         "/controller/payload_mass_estimate_kg",
         "/controller/stiffness_estimate",
+        "/controller/theta",
     ] {
         sampled_at(&c, entity, 60.0, 2.0);
         let rows = c.rows[entity];
         assert!((120..=121).contains(&rows), "{entity}: {rows} rows");
     }
-    for entity in ["/truth/payload_mass_estimate_kg", "/truth/stiffness"] {
+    for entity in [
+        "/truth/payload_mass_estimate_kg",
+        "/truth/stiffness",
+        "/truth/theta",
+    ] {
         sampled_at(&c, entity, 60.0, 2.0);
     }
 }
 
 #[test]
 fn hydraulic_runs_record_the_pressures() {
-    let dir = temp_dir("rerun_hydraulic");
-    let scenario = dir.join("oil.toml");
-    std::fs::write(
-        &scenario,
-        SHORT_SINE.replace(
-            "mechanics = \"analytic\"",
-            "mechanics = \"analytic\"\nactuator = \"hydraulic\"",
-        ),
-    )
-    .unwrap();
-    let rrd = dir.join("oil.rrd");
-    let o = stewart(&[
-        "run",
-        scenario.to_str().unwrap(),
-        "--out",
-        dir.join("out").to_str().unwrap(),
-        "--rerun",
-        &format!("save={}", rrd.display()),
-    ]);
+    let oil = short_sine().replace(
+        "mechanics = \"analytic\"",
+        "mechanics = \"analytic\"\nactuator = \"hydraulic\"",
+    );
     // The paper-model PID gains do not suit a valve; the verdict does not
     // matter here, only that the run recorded.
-    assert!(
-        o.status.code().is_some_and(|c| c <= 1),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let c = read(&rrd);
+    let (code, _, c) = record("hydraulic", &oil, &[]);
+    assert!(code.is_some_and(|c| c <= 1));
     for entity in [
         "/hydraulics/pressure_a",
         "/hydraulics/pressure_b",
@@ -249,33 +214,12 @@ fn hydraulic_runs_record_the_pressures() {
 fn the_recording_of_an_aborted_run_is_readable_and_holds_the_event() {
     // Leg 3's sensor freezes at 1 s; the supervisor stops the run. The
     // recording must end cleanly up to the stop, with the event logged.
-    let dir = temp_dir("rerun_abort");
-    let scenario = dir.join("freeze.toml");
-    std::fs::write(
-        &scenario,
-        SHORT_SINE.replace("duration_s = 2.0", "duration_s = 6.0")
-            + "[[faults]]\nat_s = 1.0\nkind = \"sensor-freeze\"\nleg = 3\n",
-    )
-    .unwrap();
-    let rrd = dir.join("freeze.rrd");
-    let o = stewart(&[
-        "run",
-        scenario.to_str().unwrap(),
-        "--out",
-        dir.join("out").to_str().unwrap(),
-        "--rerun",
-        &format!("save={}", rrd.display()),
-    ]);
-    assert!(
-        o.status.code().is_some(),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let freeze = short_sine().replace("duration_s = 2.0", "duration_s = 6.0")
+        + "[[faults]]\nat_s = 1.0\nkind = \"sensor-freeze\"\nleg = 3\n";
+    let (_, out, c) = record("abort", &freeze, &[]);
     let m: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("out/metrics.json")).unwrap())
-            .unwrap();
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(m["complete"], false, "the supervisor stopped the run");
-    let c = read(&rrd);
     assert!(c.rows.get("/supervisor/events").copied().unwrap_or(0) >= 1);
     let stopped = m["simulated_s"].as_f64().unwrap();
     // Control-side samples up to the stop, at 60 Hz.
@@ -291,7 +235,7 @@ fn the_recording_of_an_aborted_run_is_readable_and_holds_the_event() {
 fn bad_rerun_targets_are_refused_before_running() {
     let dir = temp_dir("rerun_bad");
     let scenario = dir.join("short.toml");
-    std::fs::write(&scenario, SHORT_SINE).unwrap();
+    std::fs::write(&scenario, short_sine()).unwrap();
     let o = stewart(&["run", scenario.to_str().unwrap(), "--rerun", "tape"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("save=PATH.rrd"));

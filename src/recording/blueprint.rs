@@ -35,6 +35,7 @@ pub fn default_layout() -> Blueprint {
                 "/truth/payload_mass_estimate_kg",
             ],
         ),
+        series("θ̂ vs θ (SI)", &["/controller/theta", "/truth/theta"]),
         series(
             "stiffness estimates vs true [N/m]",
             &["/controller/stiffness_estimate", "/truth/stiffness"],

@@ -12,8 +12,8 @@
 //! | `legs/command` | valve command [V] |
 //! | `legs/force` | axial leg force [N] |
 //! | `hydraulics/pressure_a`, `hydraulics/pressure_b`, `hydraulics/supply` | absolute pressures [Pa] |
-//! | `controller/<signal>` | the controller's signals: estimates, the Lyapunov function |
-//! | `truth/<signal>` | the true values the estimates aim at, where the plant knows them |
+//! | `controller/<signal>` | the controller's signals: estimates, the Lyapunov function; `controller/theta` the 34 entries of θ̂ |
+//! | `truth/<signal>` | the true values the estimates aim at, where the plant knows them; `truth/theta` θ |
 //! | `supervisor/events` | supervisor events as log entries |
 
 mod blueprint;

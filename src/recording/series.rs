@@ -10,6 +10,7 @@ use anyhow::Result;
 use nalgebra::Vector6;
 use rerun::RecordingStream;
 use stewart_control::trajectory::Trajectory;
+use stewart_model::dynamics::{InertialParameters, PARAMETER_COUNT, Theta};
 use stewart_model::geometry::Geometry;
 use stewart_rig::prelude::*;
 use stewart_sim::plant::PlantTruth;
@@ -78,7 +79,24 @@ pub struct TruthRecorder {
     geometry: Geometry,
     decimator: Decimator,
     true_mass: f64,
+    true_theta: Theta,
     errors: FirstError,
+}
+
+/// Names of θ's entries, in the order of `InertialParameters`.
+fn theta_names() -> Vec<String> {
+    let mut names: Vec<String> = [
+        "m", "m·c_x", "m·c_y", "m·c_z", "I_xx", "I_yy", "I_zz", "I_xy", "I_xz", "I_yz",
+    ]
+    .iter()
+    .map(|n| format!("platform {n}"))
+    .collect();
+    for leg in 1..=6 {
+        for n in ["m_rod", "A", "B", "E"] {
+            names.push(format!("leg {leg} {n}"));
+        }
+    }
+    names
 }
 
 impl TruthRecorder {
@@ -107,6 +125,10 @@ impl TruthRecorder {
                 "truth/stiffness",
             ],
         )?;
+        stream.log_static(
+            "truth/theta",
+            &rerun::SeriesLines::new().with_names(theta_names()),
+        )?;
         Ok(Self {
             stream: stream.clone(),
             scene,
@@ -114,17 +136,18 @@ impl TruthRecorder {
             geometry: geometry.clone(),
             decimator: Decimator::new(rate),
             true_mass: geometry.platform.mass + geometry.payload.mass,
+            true_theta: InertialParameters::from_geometry(geometry).theta,
             errors,
         })
     }
 
-    /// Logs `truth` if it is due; `stiffness` [N/m] is the plant's true leg
-    /// stiffness.
-    pub fn record(&mut self, truth: &PlantTruth, stiffness: &Vector6<f64>) {
+    /// Logs `truth` if it is due; `stiffness` gives the plant's true leg
+    /// stiffness [N/m] from it.
+    pub fn record(&mut self, truth: &PlantTruth, stiffness: &dyn Fn(&PlantTruth) -> Vector6<f64>) {
         if !self.decimator.due(truth.time) {
             return;
         }
-        let result = self.log(truth, stiffness);
+        let result = self.log(truth, &stiffness(truth));
         keep(&self.errors, result);
     }
 
@@ -139,6 +162,10 @@ impl TruthRecorder {
         s.log(
             "truth/payload_mass_estimate_kg",
             &rerun::Scalars::single(self.true_mass),
+        )?;
+        s.log(
+            "truth/theta",
+            &rerun::Scalars::new(self.true_theta.iter().copied()),
         )?;
         if let Some(h) = &truth.hydraulics {
             six(s, "hydraulics/pressure_a", &h.pressure_a)?;
@@ -175,6 +202,10 @@ impl ControlRecorder {
                 "controller/stiffness_estimate",
             ],
         )?;
+        stream.log_static(
+            "controller/theta",
+            &rerun::SeriesLines::new().with_names(theta_names()),
+        )?;
         Ok(Self {
             stream: stream.clone(),
             decimator: Decimator::new(rate),
@@ -196,9 +227,12 @@ impl ControlRecorder {
         six(s, "legs/error", &(reference.leg[0] - sample.leg_length))?;
         six(s, "legs/command", &command.volts)?;
         let mut stiffness = Vec::new();
+        let mut theta = Vec::new();
         for (name, value) in controller.signals().values {
             if name.ends_with("stiffness_estimate_n_per_m") {
                 stiffness.push(value);
+            } else if name.starts_with("theta_estimate/") {
+                theta.push(value);
             } else if !name.ends_with("error_m") {
                 s.log(format!("controller/{name}"), &rerun::Scalars::single(value))?;
             }
@@ -208,6 +242,9 @@ impl ControlRecorder {
                 "controller/stiffness_estimate",
                 &rerun::Scalars::new(stiffness),
             )?;
+        }
+        if theta.len() == PARAMETER_COUNT {
+            s.log("controller/theta", &rerun::Scalars::new(theta))?;
         }
         Ok(())
     }

@@ -169,7 +169,7 @@ fn run_rig<M: Mechanics, A: Actuators>(
         sim.schedule_fault(f.at, f.fault)?;
     }
     let errors = FirstError::default();
-    let stream = match run.recording {
+    let (stream, control) = match run.recording {
         Some(options) => {
             let stream = recording::open(&options.target, &scenario.name)?;
             let mut truth = TruthRecorder::new(
@@ -180,14 +180,10 @@ fn run_rig<M: Mechanics, A: Actuators>(
                 options.rate,
                 errors.clone(),
             )?;
-            sim.on_truth(move |t| truth.record(t, &stiffness(t)));
+            sim.on_truth(move |t| truth.record(t, &stiffness));
             let control = ControlRecorder::new(&stream, options.rate, errors.clone())?;
-            Some((stream, control))
+            (Some(stream), Some(control))
         }
-        None => None,
-    };
-    let (stream, control) = match stream {
-        Some((s, c)) => (Some(s), Some(c)),
         None => (None, None),
     };
     let mut rig = Supervisor::new(sim, SafetyConfig::default());

@@ -55,15 +55,9 @@ pub fn load(path: &Path) -> Result<PoseTable> {
                 .filter(|x| x.is_finite())
                 .ok_or_else(|| anyhow!("{f}:{}: {name} = {v:?} is not a number", n + 1))?;
         }
-        let offset = [
-            row[1] * 1e-3,
-            row[2] * 1e-3,
-            row[3] * 1e-3,
-            row[4].to_radians(),
-            row[5].to_radians(),
-            row[6].to_radians(),
-        ];
-        samples.push((row[0], offset));
+        let offset =
+            crate::units::si_from_mm_deg(&[row[1], row[2], row[3], row[4], row[5], row[6]]);
+        samples.push((row[0], offset.into()));
     }
     if let Some((t0, _)) = samples.first()
         && *t0 != 0.0

@@ -2,13 +2,11 @@
 //! hydraulic natural frequencies, flow-limited leg speed, positive pressures,
 //! oil conservation, the integrator's accuracy, and the mapping to (1b).
 
-use std::path::Path;
-
-use nalgebra::{SymmetricEigen, Vector3, Vector6};
+use nalgebra::{SymmetricEigen, Vector6};
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::kinematics::ForwardKinematics;
-use stewart_model::pose::{Pose, Twist};
+use stewart_model::pose::Pose;
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
 use stewart_sim::hydraulics::oil::ATMOSPHERIC_PRESSURE;
 use stewart_sim::hydraulics::paper::paper_equivalent;
@@ -18,22 +16,10 @@ use stewart_sim::plant::{HydraulicPlant, PlantTruth};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
 use stewart_sim::sensor::SensorSettings;
 
+mod common;
+use common::{rig, still};
+
 const PERIOD: f64 = 1e-3;
-
-fn rig() -> Geometry {
-    stewart_model::urdf::load(Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../models/reference-rig.urdf"
-    )))
-    .unwrap()
-}
-
-fn still() -> Twist {
-    Twist {
-        linear: Vector3::zeros(),
-        angular: Vector3::zeros(),
-    }
-}
 
 fn plant<M: Mechanics>(
     mechanics: M,

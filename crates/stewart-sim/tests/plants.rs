@@ -1,37 +1,23 @@
 //! Validity of the Rapier plant against the analytic leg-space model, and of
 //! the paper-model plant at rest and in its compliance modes (issue 4).
 
-use std::path::Path;
-
-use nalgebra::{SymmetricEigen, Vector3, Vector6};
+use nalgebra::{SymmetricEigen, Vector6};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::kinematics::ForwardKinematics;
-use stewart_model::pose::{Pose, Twist};
+use stewart_model::pose::Pose;
 use stewart_model::workspace::{boundary_along, single_axis_excursions};
 use stewart_sim::actuator::PaperActuatorParameters;
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
 use stewart_sim::mechanics::{LegDrive, Mechanics};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
 
+mod common;
+use common::{rig, still};
+
 const PERIOD: f64 = 1e-3;
-
-fn rig() -> Geometry {
-    stewart_model::urdf::load(Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../models/reference-rig.urdf"
-    )))
-    .unwrap()
-}
-
-fn still() -> Twist {
-    Twist {
-        linear: Vector3::zeros(),
-        angular: Vector3::zeros(),
-    }
-}
 
 /// Random poses, half-way to the workspace boundary in random directions.
 fn random_poses(g: &Geometry, count: usize, seed: u64) -> Vec<Pose> {

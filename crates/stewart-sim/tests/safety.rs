@@ -2,7 +2,6 @@
 //! the platform parks or stops without reaching an end stop, and the event
 //! says when, which leg and why.
 
-use std::path::Path;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -19,19 +18,14 @@ use stewart_sim::plant::PaperPlant;
 use stewart_sim::rig::SimRig;
 use stewart_sim::sensor::{SensorFault, SensorSettings};
 
+mod common;
+use common::rig;
+
 const NEWTONS_PER_VOLT: f64 = 1000.0;
 
 /// Controller deadline in these simulated runs [s]: long, so a loaded CI
 /// machine's scheduling is no fault; the deadline test sleeps past it.
 const TEST_DEADLINE: f64 = 1.0;
-
-fn rig() -> Geometry {
-    stewart_model::urdf::load(Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../models/reference-rig.urdf"
-    )))
-    .unwrap()
-}
 
 fn sim_rig(g: &Geometry) -> SimRig<AnalyticMechanics> {
     let mechanics = AnalyticMechanics::new(g, AnalyticSettings::default());

@@ -359,6 +359,9 @@ impl Controller for AdaptiveBackstepping {
                     .dot(&self.estimates.actuator_inertia.component_mul(&l.z2_err));
         sig.push("lyapunov_measurable", lyapunov);
         sig.push("payload_mass_estimate_kg", self.estimates.rigid_body[0]);
+        for (k, v) in self.estimates.rigid_body.iter().enumerate() {
+            sig.push(format!("theta_estimate/{k:02}"), *v);
+        }
         for i in 0..6 {
             sig.push(format!("leg{}/error_m", i + 1), -l.e[i]);
             sig.push(
