@@ -240,3 +240,30 @@ fn bad_rerun_targets_are_refused_before_running() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("save=PATH.rrd"));
 }
+
+#[test]
+fn a_sweep_records_every_run_in_its_own_file() {
+    let dir = temp_dir("rerun_sweep");
+    let scenario = dir.join("sw.toml");
+    std::fs::write(&scenario, short_sine()).unwrap();
+    let folder = dir.join("recordings");
+    let o = stewart(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--vary",
+        "payload_kg=0..500:2",
+        "--out",
+        dir.join("out").to_str().unwrap(),
+        "--rerun",
+        &format!("save={}", folder.display()),
+    ]);
+    assert!(
+        o.status.code().is_some_and(|c| c <= 1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for run in ["short-0000", "short-0001"] {
+        let c = read(&folder.join(format!("{run}.rrd")));
+        sampled_at(&c, "/legs/error", 60.0, 2.0);
+    }
+}
