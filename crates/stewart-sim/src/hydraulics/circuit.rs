@@ -12,8 +12,9 @@
 //! flow, `(C/h − ∂Q/∂p) δp = Q(p) + C/h (p̃ − p)`; then every volume takes
 //! `h (Q + ∂Q/∂p δp)` and its pressure follows from the equation of state.
 //! In steady motion inflow and displacement cancel, `δp` is small and the
-//! linearisation nearly exact. The orifice slope near a closed land and a small chamber make the
-//! pressure poles reach 10⁴ s⁻¹; this scheme is L-stable for them. Every flow
+//! linearisation nearly exact. The orifice slope near a closed land and a
+//! small chamber make the pressure poles reach 10⁴ s⁻¹; this scheme is
+//! L-stable for them. Every flow
 //! leaves one volume and enters another with the same linearised value, so
 //! the oil is conserved to rounding; pressures come from the equation of
 //! state, which keeps them positive. The Jacobian is an arrowhead (each
@@ -22,8 +23,9 @@
 //!
 //! The mechanics sees each leg as the oil force with the hydraulic
 //! stiffness `K_h` linearised about it (the chambers' compression by the
-//! leg's own motion, implicit in the mechanics' step) and the friction
-//! linearised in the leg rate (implicit damping).
+//! leg's own motion, implicit in the mechanics' step), the spring's anchor
+//! moving with the oil column, and friction held over the step
+//! ([`HydraulicActuators::drive`]).
 
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3, Vector6};
 
