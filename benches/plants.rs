@@ -19,6 +19,22 @@ use stewart_sim::plant::{HydraulicPlant, PaperPlant};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
 use stewart_sim::sensor::SensorSettings;
 
+/// Times one 1 ms period: `period(k)` steps the plant through its `k`-th.
+fn time_periods(c: &mut Criterion, name: &str, mut period: impl FnMut(u64)) {
+    let mut k = 0u64;
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            k += 1;
+            period(k);
+        })
+    });
+}
+
+/// A gentle 1 Hz sine at period `k` (unit amplitude) keeps the rig moving.
+fn sine(k: u64) -> f64 {
+    (k as f64 * 2e-3 * std::f64::consts::PI).sin()
+}
+
 fn run<M: Mechanics>(
     c: &mut Criterion,
     name: &str,
@@ -35,16 +51,12 @@ fn run<M: Mechanics>(
         1e-3,
     )
     .unwrap();
+    // ±50 N about the hold forces.
     let hold = plant.truth().leg_forces;
-    let mut k = 0u64;
-    c.bench_function(name, |b| {
-        b.iter(|| {
-            // A gentle 1 Hz input about the hold forces keeps the rig moving.
-            k += 1;
-            let tau = hold + Vector6::repeat(50.0 * (k as f64 * 2e-3 * std::f64::consts::PI).sin());
-            plant.step(black_box(&tau)).unwrap();
-            black_box(plant.sample())
-        })
+    time_periods(c, name, |k| {
+        let tau = hold + Vector6::repeat(50.0 * sine(k));
+        plant.step(black_box(&tau)).unwrap();
+        black_box(plant.sample());
     });
 }
 
@@ -64,20 +76,14 @@ fn run_hydraulic<M: Mechanics>(
         1e-3,
     )
     .unwrap();
+    // ±1% of rated current about the hold: a few mm of stroke, no end stops.
     let rated = HydraulicParameters::reference().valve.rated_current;
-    let mut k = 0u64;
-    c.bench_function(name, |b| {
-        b.iter(|| {
-            // A gentle 1 Hz valve command about the hold keeps the rig moving
-            // (±1% of rated: a few mm of stroke) without reaching the stops.
-            k += 1;
-            let phase = k as f64 * 2e-3 * std::f64::consts::PI;
-            let current = hold + Vector6::repeat(0.01 * rated * phase.sin());
-            plant.step(black_box(&current)).unwrap();
-            let truth = plant.truth();
-            black_box(plant.sample_of(&truth));
-            black_box(plant.pressures_of(&truth))
-        })
+    time_periods(c, name, |k| {
+        let current = hold + Vector6::repeat(0.01 * rated * sine(k));
+        plant.step(black_box(&current)).unwrap();
+        let truth = plant.truth();
+        black_box(plant.sample_of(&truth));
+        black_box(plant.pressures_of(&truth));
     });
 }
 

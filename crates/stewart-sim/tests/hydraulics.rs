@@ -250,9 +250,8 @@ fn six_valves_fully_open_move_the_legs_at_the_pump_flow_limit() {
     let g = rig();
     let mut p = HydraulicParameters::reference();
     p.supply.accumulator_volume = 0.2e-3;
-    let (mut plant, hold) = plant(analytic(&g), &g, p);
+    let (mut plant, _) = plant(analytic(&g), &g, p);
     let current = Vector6::repeat(p.valve.rated_current);
-    let _ = hold;
     let mut checked = 0;
     let mut peak_heave_acceleration: f64 = 0.0;
     let mut previous = plant.truth();
