@@ -4,13 +4,15 @@
 //! - [`projection`]: the smooth projection of the seed paper's Section III;
 //! - [`pid`]: independent per-leg PID with gravity feedforward, the baseline
 //!   rigs ship with;
-//! - [`computed_torque`]: computed torque with nominal parameters.
+//! - [`computed_torque`]: computed torque with nominal parameters;
+//! - [`length_filter`]: leg lengths from the length and rate channels.
 #![warn(missing_docs)]
 
 pub mod adaptive;
 pub mod computed_torque;
 pub mod estimator;
 pub mod jet;
+pub mod length_filter;
 pub mod pid;
 pub mod pose_table;
 pub mod projection;

@@ -6,8 +6,10 @@
 //! Asserted: the adaptive run completes without a supervisor fault; its
 //! last-10 s RMS leg error is ≤ 0.05 mm and below both baselines'; every
 //! estimate stays finite and bounded; no stiffness estimate falls below its
-//! lower bound. Not met yet, and so only printed: the last 10 s being 10×
-//! below the first 10 s (see the closing note on issue 7).
+//! lower bound. Not met, and so only printed: the last 10 s being 10× below
+//! the first 10 s (4×: the payload is learnt within about 4 s, so most of
+//! the first 10 s already sit at the sensor-limited floor; the 2 s profile
+//! printed shows it; docs/adaptive-backstepping.md).
 
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -69,16 +71,19 @@ impl Observer for Extremes {
 struct Flight {
     first: f64,
     last: f64,
+    /// True RMS [mm] over each 2 s of the first 10 s.
+    profile: [f64; 5],
     outcome: RunOutcome,
 }
 
-/// Flies Table 2 with `controller`; true RMS leg errors [mm] over the first
-/// and the last 10 s.
-fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer) -> Flight {
+/// Flies Table 2 with `controller` and `noise_volts` [V] on the sensor
+/// channels; true RMS leg errors [mm] over the first and the last 10 s.
+fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer, noise_volts: f64) -> Flight {
     let g = rig();
     let traj = Trajectory::table2();
     let sensors = SensorSettings {
         seed: 3,
+        noise_volts,
         ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
     };
     let mechanics = RapierMechanics::at_pose(&g, &traj.pose(&g, 0.0), RapierSettings::default());
@@ -108,10 +113,13 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer) -> Flight
     )
     .unwrap();
     let (mut first, mut last) = ((0.0, 0usize), (0.0, 0usize));
+    let mut bins = [(0.0, 0usize); 5];
     for t in rig.inner().truth_log().iter().take(report.periods) {
         let e2 = (traj.reference(&g, t.time).leg[0] - t.legs.length).norm_squared() / 6.0;
         if t.time < 10.0 {
             first = (first.0 + e2, first.1 + 1);
+            let bin = &mut bins[((t.time / 2.0) as usize).min(4)];
+            *bin = (bin.0 + e2, bin.1 + 1);
         } else if t.time >= 50.0 {
             last = (last.0 + e2, last.1 + 1);
         }
@@ -126,6 +134,7 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer) -> Flight
     Flight {
         first: rms(first),
         last: rms(last),
+        profile: bins.map(rms),
         outcome: report.outcome,
     }
 }
@@ -144,20 +153,23 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
     let gains = AdaptiveGains::default();
     let rated = InertialParameters::from_geometry(&g).theta;
     let mut adaptive =
-        AdaptiveBackstepping::new(g.clone(), gains, initial, &rated, NEWTONS_PER_VOLT);
+        AdaptiveBackstepping::new(g.clone(), gains, initial.clone(), &rated, NEWTONS_PER_VOLT);
     let mut extremes = Extremes {
         lowest_stiffness: f64::INFINITY,
         largest_mass: 0.0,
     };
-    let a = fly(&mut adaptive, &mut extremes);
+    let noise = SensorSettings::for_stroke(0.0, 1.0).noise_volts;
+    let a = fly(&mut adaptive, &mut extremes, noise);
     let nominal = || RigidBodyModel::new(empty.clone());
     let p = fly(
         &mut LegPid::new(nominal(), PidGains::default(), NEWTONS_PER_VOLT),
         &mut NoObserver,
+        noise,
     );
     let c = fly(
         &mut ComputedTorque::new(nominal(), ComputedTorqueGains::default(), NEWTONS_PER_VOLT),
         &mut NoObserver,
+        noise,
     );
     println!("true RMS leg error [mm]      first 10 s   last 10 s   ratio");
     for (name, f) in [
@@ -172,6 +184,17 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
             f.first / f.last
         );
     }
+    println!("adaptive, first 10 s in 2 s bins [mm]: {:.4?}", a.profile);
+    // The floor the sensors leave: the same run with noise-free channels
+    // (12-bit quantisation stays).
+    let mut quiet_controller =
+        AdaptiveBackstepping::new(g.clone(), gains, initial.clone(), &rated, NEWTONS_PER_VOLT);
+    let quiet = fly(&mut quiet_controller, &mut NoObserver, 0.0);
+    println!(
+        "adaptive without sensor noise: last 10 s {:.4} mm (ratio {:.1})",
+        quiet.last,
+        quiet.first / quiet.last
+    );
     println!(
         "lowest stiffness estimate {:.3e} N/m, largest mass estimate {:.0} kg",
         extremes.lowest_stiffness, extremes.largest_mass

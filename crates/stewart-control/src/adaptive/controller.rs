@@ -11,6 +11,7 @@ use stewart_rig::sample::{SensorSample, ValveCommand};
 
 use super::gains::AdaptiveGains;
 use super::lift::{jet6, lift2, twist2};
+use crate::length_filter::LengthFilter;
 use crate::projection::SmoothProjection;
 
 /// `Y_d = Aᵀ Y_x` and its time derivatives, carried by `Dual2` numbers.
@@ -83,6 +84,9 @@ pub struct AdaptiveBackstepping {
     newtons_per_volt: f64,
     last_time: Option<f64>,
     last: Option<LastUpdate>,
+    /// `K_s = κ M̄` [N·s/m].
+    damping: Matrix6<f64>,
+    length_filter: LengthFilter,
 }
 
 /// What the last update saw, for [`Controller::signals`].
@@ -120,7 +124,7 @@ fn scalar_rate(
 impl AdaptiveBackstepping {
     /// A controller for `geometry` whose estimates start at `initial`;
     /// `rated` (e.g. θ with the rated payload) scales the rigid-body
-    /// adaptation per parameter.
+    /// adaptation per parameter and gives `M̄` of `K_s = κ M̄`.
     ///
     /// # Panics
     /// When the gains' projection bounds are inconsistent (lower bound ≤ 0).
@@ -140,7 +144,17 @@ impl AdaptiveBackstepping {
         let projection = layered(gains.stiffness_lower_bound).expect("stiffness bound > 0");
         let inertia_projection = layered(gains.inertia_lower_bound).expect("inertia bound > 0");
         let desired_pose = geometry.neutral_pose;
+        let rated_inertia =
+            RigidBodyModel::with_parameters(geometry.clone(), InertialParameters { theta: *rated })
+                .leg_space_terms(
+                    &geometry.neutral_pose,
+                    &Twist::from_vector(&Vector6::zeros()),
+                )
+                .expect("the neutral pose is regular")
+                .mass;
         Self {
+            damping: rated_inertia * gains.damping_rate,
+            length_filter: LengthFilter::new(gains.length_filter_crossover),
             gains,
             model: RigidBodyModel::with_parameters(
                 geometry.clone(),
@@ -216,7 +230,10 @@ impl Controller for AdaptiveBackstepping {
         };
         let dt = self.last_time.map_or(0.0, |t| (sample.time - t).max(0.0));
         self.last_time = Some(sample.time);
-        let (q, q_dot) = (sample.leg_length, sample.leg_rate);
+        let q_dot = sample.leg_rate;
+        let q = self
+            .length_filter
+            .update(sample.time, &sample.leg_length, &q_dot, &sample.dropped);
         // q̇m, for the damping term of (1b), from the measured ż1 and q̇.
         let qm_dot = z1_dot + q_dot;
         let y_d = self.desired_regressor(r);
@@ -234,9 +251,10 @@ impl Controller for AdaptiveBackstepping {
         let e2 = q_ddot - r.leg[2];
         let s = e1 + e * lambda;
         let s1 = e2 + e1 * lambda;
-        let damping = gains.k_s + gains.k_sp * e.norm_squared();
+        let k_s = self.damping;
+        let scheduled = gains.k_sp * e.norm_squared();
         let (y_theta, y1_theta, y2_theta) = y_d.times(&est.rigid_body);
-        let u1 = y_theta - s * damping - e * gains.k_p;
+        let u1 = y_theta - k_s * s - s * scheduled - e * gains.k_p;
         let z1d = u1.component_div(&k);
         let gamma_r = self.scale.map(|v| v * v * gains.gamma_r);
         let (yt_s, y1t_s) = y_d.transpose_times(&s);
@@ -255,12 +273,16 @@ impl Controller for AdaptiveBackstepping {
         // Exact ż1d and z̈1d (elementwise: K̂ is diagonal).
         let ee1 = e.dot(&e1);
         let (y_theta_dot, y1_theta_dot, _) = y_d.times(&theta_dot);
-        let u1_dot =
-            y1_theta + y_theta_dot - s * (2.0 * gains.k_sp * ee1) - s1 * damping - e1 * gains.k_p;
+        let u1_dot = y1_theta + y_theta_dot
+            - k_s * s1
+            - s * (2.0 * gains.k_sp * ee1)
+            - s1 * scheduled
+            - e1 * gains.k_p;
         let u1_ddot = y2_theta + y1_theta_dot * 2.0 + y_d.times(&theta_ddot).0
             - s * (2.0 * gains.k_sp * (e1.dot(&e1) + e.dot(&e2)))
             - s1 * (4.0 * gains.k_sp * ee1)
-            - s2 * damping
+            - k_s * s2
+            - s2 * scheduled
             - e2 * gains.k_p;
         let z1d_dot = Vector6::from_fn(|i, _| u1_dot[i] / k[i] - u1[i] * k_dot[i] / (k[i] * k[i]));
         let z1d_ddot = Vector6::from_fn(|i, _| {
@@ -322,6 +344,7 @@ impl Controller for AdaptiveBackstepping {
         self.estimates = self.initial.clone();
         self.last_time = None;
         self.last = None;
+        self.length_filter.reset();
         self.desired_pose = self.model.geometry().neutral_pose;
     }
 

@@ -7,10 +7,12 @@
 pub struct AdaptiveGains {
     /// `Λ` of `s = ė + Λe` [1/s]. Default 30.
     pub lambda: f64,
-    /// `K_s` [N·s/m]. Default 3e4: the neglected `K̂⁻¹K_s ṡ` loop of the
-    /// second stage has gain `K_s/m` (268 /s on the lightest leg mode, 112 kg),
-    /// which must stay under `K_z1`.
-    pub k_s: f64,
+    /// `κ` of `K_s = κ M̄` [1/s], `M̄` the leg-space inertia at the neutral
+    /// pose with the rated payload. Default 150: Q > 0 needs `K_s` above
+    /// `Λ M(q)` along the trajectory (`M` spans 112…5100 kg, so no scalar
+    /// `K_s` does), and the neglected `K̂⁻¹K_s ṡ` loop of the second stage,
+    /// of gain `κ` on every mode, stays far under `K_z1`.
+    pub damping_rate: f64,
     /// `K_sp`, the `‖e‖²`-scheduled damping of eq. (3) [N·s/m³]. Default 1e8.
     pub k_sp: f64,
     /// `K_p` [N/m]. Default 1e6.
@@ -43,13 +45,17 @@ pub struct AdaptiveGains {
     pub inertia_lower_bound: f64,
     /// Exponent `μ` of the projection's convex function. Default 2.
     pub projection_exponent: f64,
+    /// Crossover of the leg-length filter [rad/s]
+    /// ([`LengthFilter`](crate::length_filter::LengthFilter)). Default 30:
+    /// at Λ, so `s` takes its high-frequency part from the rate channel.
+    pub length_filter_crossover: f64,
 }
 
 impl Default for AdaptiveGains {
     fn default() -> Self {
         Self {
             lambda: 30.0,
-            k_s: 3e4,
+            damping_rate: 150.0,
             k_sp: 1e8,
             k_p: 1e6,
             k_z1: 600.0,
@@ -63,6 +69,7 @@ impl Default for AdaptiveGains {
             stiffness_lower_bound: 1.5e7,
             inertia_lower_bound: 2.0,
             projection_exponent: 2.0,
+            length_filter_crossover: 30.0,
         }
     }
 }
