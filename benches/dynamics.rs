@@ -47,6 +47,16 @@ fn dynamics(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    c.bench_function("dynamics/task_space_terms", |b| {
+        b.iter(|| {
+            model
+                .task_space_terms(black_box(&pose), black_box(&twist))
+                .unwrap()
+        })
+    });
+    c.bench_function("dynamics/task_space_for_simulation", |b| {
+        b.iter(|| model.task_space_dynamics(black_box(&pose), black_box(&twist)))
+    });
     let accel = Vector6::new(1.0, -2.0, 0.5, 0.3, -0.1, 0.7);
     c.bench_function("dynamics/forward", |b| {
         b.iter(|| {

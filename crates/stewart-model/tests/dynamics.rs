@@ -383,3 +383,19 @@ fn free_model_conserves_kinetic_energy_over_ten_seconds() {
         "the platform moved"
     );
 }
+
+#[test]
+fn the_simulators_task_space_dynamics_equal_the_full_terms() {
+    // Two assemblies of the same sums: they agree to rounding, 1e-12 of
+    // each quantity's largest entry.
+    let model = model();
+    for (pose, twist) in random_states(500, 21) {
+        let full = model.task_space_terms(&pose, &twist).unwrap();
+        let fast = model.task_space_dynamics(&pose, &twist);
+        let bias = full.coriolis * twist.to_vector() + full.gravity;
+        assert!((fast.mass - full.mass).amax() <= 1e-12 * full.mass.amax());
+        assert!((fast.bias - bias).amax() <= 1e-12 * bias.amax());
+        assert!((fast.jacobian - full.jacobian).amax() <= 1e-12);
+        assert!((fast.leg_lengths - full.leg_lengths).amax() <= 1e-12);
+    }
+}

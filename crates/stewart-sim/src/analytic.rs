@@ -2,7 +2,7 @@
 //! integrated directly, for fast sweeps. Legs are spin-free and joints exact,
 //! so there are no closure gaps; the end stops are stiff one-sided buffers.
 
-use nalgebra::{Matrix6, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::inertia::MassProperties;
@@ -106,28 +106,19 @@ impl Mechanics for AnalyticMechanics {
             // Linearly implicit in the spring: with q⁺ ≈ q + h J w⁺ and the
             // anchor where it is at the substep's end,
             // (M_x + h² Jᵀ K J) w⁺ = M_x w + h (Jᵀ f(q) − C_x w − G_x).
-            let singular = |source| SimError::Singular {
-                time_s: self.time,
-                source,
-            };
-            let terms = self
-                .model
-                .task_space_terms(&self.pose, &self.twist)
-                .map_err(singular)?;
+            let terms = self.model.task_space_dynamics(&self.pose, &self.twist);
             // The model's own Jacobian and lengths at this pose.
             let (jacobian, q) = (terms.jacobian, terms.leg_lengths);
             let w = self.twist.to_vector();
-            let lhs = terms.mass
-                + jacobian.transpose()
-                    * Matrix6::from_diagonal(&(drive.stiffness * (h * h)))
-                    * jacobian;
+            let mut lhs = terms.mass;
+            for i in 0..6 {
+                let row = jacobian.row(i).transpose();
+                lhs.ger(drive.stiffness[i] * h * h, &row, &row, 1.0);
+            }
             let q_dot = jacobian * w;
             let stops = end_stop_forces(self.model.geometry(), &q, &q_dot);
             let rhs = terms.mass * w
-                + (jacobian.transpose() * (drive.forces_at(&q, j as f64 * h) + stops)
-                    - terms.coriolis * w
-                    - terms.gravity)
-                    * h;
+                + (jacobian.tr_mul(&(drive.forces_at(&q, j as f64 * h) + stops)) - terms.bias) * h;
             let w = lhs
                 .cholesky()
                 .ok_or(SimError::Singular {

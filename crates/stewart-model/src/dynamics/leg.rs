@@ -75,8 +75,8 @@ impl<T: RealField + Copy> LegMotion<T> {
 /// `β, γ` and their derivatives in `l` for inertia parameters `(m_rod, A, B)`.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Coefficients<T: RealField + Copy> {
-    beta: T,
-    gamma: T,
+    pub(crate) beta: T,
+    pub(crate) gamma: T,
     beta_prime: T,
     gamma_prime: T,
 }

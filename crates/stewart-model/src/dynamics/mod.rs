@@ -32,12 +32,14 @@ mod lift;
 mod model;
 mod parameters;
 mod platform;
+mod simulation;
 
 pub use lift::{lift, lift_along};
 pub use model::{LegSpaceTerms, RigidBodyModel, TaskSpaceTerms};
 pub use parameters::{
     InertialParameters, LEG_PARAMETERS, PARAMETER_COUNT, PLATFORM_PARAMETERS, Theta,
 };
+pub use simulation::TaskSpaceDynamics;
 
 /// Standard gravity [m/s²], acting along −z of the base frame.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
