@@ -7,9 +7,10 @@
 //! last-10 s RMS leg error is ≤ 0.05 mm and below both baselines'; every
 //! estimate stays finite and bounded; no stiffness estimate falls below its
 //! lower bound. Not met, and so only printed: the last 10 s being 10× below
-//! the first 10 s (4×: the payload is learnt within about 4 s, so most of
-//! the first 10 s already sit at the sensor-limited floor; the 2 s profile
-//! printed shows it; docs/adaptive-backstepping.md).
+//! the first 10 s (1.8×: the payload is learnt within a second or two, so the
+//! first 10 s already sit near the floor; the 2 s profile shows it, and a run
+//! with a 150× slower rigid-body adaptation shows the ratio met at a worse
+//! final error; docs/adaptive-backstepping.md).
 
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -194,6 +195,28 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
         "adaptive without sensor noise: last 10 s {:.4} mm (ratio {:.1})",
         quiet.last,
         quiet.first / quiet.last
+    );
+    // The 10× ratio measures how slowly the payload is learnt: 150 times
+    // slower rigid-body adaptation spreads the transient over the
+    // first 10 s without lowering the last 10 s.
+    let slow_gains = AdaptiveGains {
+        gamma_r: gains.gamma_r / 150.0,
+        ..gains
+    };
+    let mut slow_controller = AdaptiveBackstepping::new(
+        g.clone(),
+        slow_gains,
+        initial.clone(),
+        &rated,
+        NEWTONS_PER_VOLT,
+    );
+    let slow = fly(&mut slow_controller, &mut NoObserver, noise);
+    println!(
+        "adaptive, γ_r = {}: first 10 s {:.4} mm, last 10 s {:.4} mm (ratio {:.1})",
+        slow_gains.gamma_r,
+        slow.first,
+        slow.last,
+        slow.first / slow.last
     );
     println!(
         "lowest stiffness estimate {:.3e} N/m, largest mass estimate {:.0} kg",

@@ -27,10 +27,13 @@ pub struct AdaptiveGains {
     pub stage_weight: f64,
     /// `γ_r` of `Γ_r = γ_r·diag(θ_rated²)`, rigid-body parameter adaptation
     /// (6a): `θ̂̇_i = −γ_r θ_rated,i² (Y_dᵀ s)_i`, so one figure tunes
-    /// parameters of different units [1/(N·m) per unit² of θ_i]. Default 0.02.
+    /// parameters of different units [1/(N·m) per unit² of θ_i]. Default 0.3:
+    /// on Table 2 faster was better up to 1, the highest tried; slower only
+    /// spreads the payload's transient (docs/adaptive-backstepping.md).
     pub gamma_r: f64,
     /// `Γ_k`, stiffness adaptation (6b), `k̂̇ = Proj(Γ_k z1 s)` [N/m³].
-    /// Default 1e13.
+    /// Default 1e12: at 1e13 the estimates follow the sensor noise in `s`
+    /// and the last 10 s of Table 2 are a fifth worse.
     pub gamma_k: f64,
     /// Adaptation of the third stage's stiffness estimate,
     /// `K̂₂̇ = Proj(−γ z1 z̃2)` [N/m³]. Default 1e13.
@@ -61,8 +64,8 @@ impl Default for AdaptiveGains {
             k_z1: 600.0,
             k_z2: 2e4,
             stage_weight: 4e7,
-            gamma_r: 0.02,
-            gamma_k: 1e13,
+            gamma_r: 0.3,
+            gamma_k: 1e12,
             gamma_k2: 1e13,
             gamma_j: 1e-2,
             gamma_b: 1.0,
