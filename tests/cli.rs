@@ -385,6 +385,19 @@ fn bad_scenarios_are_rejected_before_running_naming_file_field_and_value() {
             "needs plant.actuator = \"hydraulic\"",
         ),
         (
+            "adaptive-rate-on-pid",
+            SHORT_SINE.replace("[controller]\nkind = \"pid\"", "[controller]\nkind = \"pid\"\nadaptive_rigid_body_rate = 0.1"),
+            "field `controller.adaptive_rigid_body_rate` = 0.1: applies to kind = \"adaptive-backstepping\" only",
+        ),
+        (
+            "negative-rate",
+            SHORT_SINE.replace(
+                "[controller]\nkind = \"pid\"",
+                "[controller]\nkind = \"adaptive-backstepping\"\nadaptive_stiffness_rate_n_per_m3 = -1.0",
+            ),
+            "field `controller.adaptive_stiffness_rate_n_per_m3` = -1",
+        ),
+        (
             "missing-hydraulics",
             SHORT_SINE.replace(
                 "mechanics = \"analytic\"",
@@ -691,6 +704,50 @@ fn sweep_runs_the_grid_and_shards_merge_back_to_it() {
         strip(rows),
         "everything but the wall-clock column agrees"
     );
+}
+
+#[test]
+fn adaptation_rates_are_swept_and_reach_the_controller() {
+    let dir = temp_dir("sweep_gamma");
+    let adaptive = SWEEP_BASE.replace("kind = \"pid\"", "kind = \"adaptive-backstepping\"");
+    let scenario = write_scenario(&dir, "sw", &adaptive);
+    let out = dir.join("out");
+    let o = stewart(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--vary",
+        "gamma_r=0..0.3:2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let rows = csv_rows(&out.join("sweep.csv"));
+    assert_eq!(rows.len(), 1 + 2, "{rows:?}");
+    assert!(rows[0].starts_with("run,gamma_r,pass"), "{rows:?}");
+    // No adaptation and γ_r = 0.3 fly differently: the figures after the
+    // varied value differ (the last column, the real-time factor, aside).
+    let figures = |row: &str| {
+        let cols: Vec<&str> = row.split(',').collect();
+        cols[3..cols.len() - 1].join(",")
+    };
+    assert_ne!(figures(&rows[1]), figures(&rows[2]), "{rows:?}");
+    // On another controller the rate means nothing: refused before any run.
+    let pid = write_scenario(&dir, "pid", SWEEP_BASE);
+    let o = stewart(&[
+        "sweep",
+        pid.to_str().unwrap(),
+        "--vary",
+        "gamma_r=0..0.3:2",
+        "--out",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("pid.toml") && stderr(&o).contains("not adaptive-backstepping"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.join("bad").exists());
 }
 
 #[test]

@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use nalgebra::Vector6;
-use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
+use stewart_control::adaptive::{AdaptiveBackstepping, Estimates};
 use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
 use stewart_control::pid::LegPid;
 use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
@@ -215,7 +215,7 @@ fn run_rig<M: Mechanics, A: Actuators>(
             let rated = InertialParameters::from_geometry(&scenario.rated_geometry).theta;
             Box::new(AdaptiveBackstepping::new(
                 g.clone(),
-                AdaptiveGains::default(),
+                scenario.adaptive_gains,
                 initial,
                 &rated,
                 scenario.newtons_per_volt,

@@ -177,6 +177,16 @@ pub struct ControllerSection {
     /// PID derivative gain [N·s/m].
     #[serde(default)]
     pub pid_derivative_n_s_per_m: Option<f64>,
+    /// Adaptive backstepping: rigid-body adaptation rate `γ_r`
+    /// ([`AdaptiveGains::gamma_r`](stewart_control::adaptive::AdaptiveGains)).
+    #[serde(default)]
+    pub adaptive_rigid_body_rate: Option<f64>,
+    /// Adaptive backstepping: stiffness adaptation rate `Γ_k` [N/m³].
+    #[serde(default)]
+    pub adaptive_stiffness_rate_n_per_m3: Option<f64>,
+    /// Adaptive backstepping: `κ` of `K_s = κ M̄` [1/s].
+    #[serde(default)]
+    pub adaptive_damping_rate_per_s: Option<f64>,
 }
 
 /// `[sensors]`.

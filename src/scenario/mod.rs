@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow, bail};
 use nalgebra::Vector6;
+use stewart_control::adaptive::AdaptiveGains;
 use stewart_control::jet::Jet;
 use stewart_control::pid::PidGains;
 use stewart_control::trajectory::Trajectory;
@@ -112,6 +113,8 @@ pub struct Scenario {
     pub newtons_per_volt: f64,
     /// PID gains.
     pub pid_gains: PidGains,
+    /// Adaptive backstepping gains: the defaults with the file's rates.
+    pub adaptive_gains: AdaptiveGains,
     /// Initial stiffness estimates over the true stiffness.
     pub stiffness_estimate_factor: f64,
     /// Sensor noise [V], delay [samples], dropout probability.
@@ -342,6 +345,48 @@ impl Scenario {
             )?,
             integral_limit: defaults.integral_limit,
         };
+        let adaptive_defaults = AdaptiveGains::default();
+        let c = &raw.controller;
+        if controller != ControllerKind::AdaptiveBackstepping {
+            for (field, value) in [
+                ("adaptive_rigid_body_rate", c.adaptive_rigid_body_rate),
+                (
+                    "adaptive_stiffness_rate_n_per_m3",
+                    c.adaptive_stiffness_rate_n_per_m3,
+                ),
+                ("adaptive_damping_rate_per_s", c.adaptive_damping_rate_per_s),
+            ] {
+                if let Some(v) = value {
+                    return Err(bad(
+                        p,
+                        &format!("controller.{field}"),
+                        v,
+                        "applies to kind = \"adaptive-backstepping\" only",
+                    ));
+                }
+            }
+        }
+        let adaptive_gains = AdaptiveGains {
+            gamma_r: non_negative(
+                p,
+                "controller.adaptive_rigid_body_rate",
+                c.adaptive_rigid_body_rate
+                    .unwrap_or(adaptive_defaults.gamma_r),
+            )?,
+            gamma_k: non_negative(
+                p,
+                "controller.adaptive_stiffness_rate_n_per_m3",
+                c.adaptive_stiffness_rate_n_per_m3
+                    .unwrap_or(adaptive_defaults.gamma_k),
+            )?,
+            damping_rate: positive(
+                p,
+                "controller.adaptive_damping_rate_per_s",
+                c.adaptive_damping_rate_per_s
+                    .unwrap_or(adaptive_defaults.damping_rate),
+            )?,
+            ..adaptive_defaults
+        };
         let newtons_per_volt = positive(
             p,
             "controller.newtons_per_volt",
@@ -482,6 +527,7 @@ impl Scenario {
             controller,
             newtons_per_volt,
             pid_gains,
+            adaptive_gains,
             stiffness_estimate_factor,
             sensor_noise,
             sensor_delay,

@@ -4,10 +4,10 @@
 use anyhow::{Result, anyhow, bail};
 use stewart_control::trajectory::Trajectory;
 
-use super::{Scenario, check_envelope};
+use super::{ControllerKind, Scenario, check_envelope};
 
 /// The figures a sweep may vary, with their units.
-pub const VARIABLES: [(&str, &str); 5] = [
+pub const VARIABLES: [(&str, &str); 7] = [
     ("payload_kg", "true payload mass [kg]"),
     ("f", "circle angular frequency [rad/s] (table2-circle)"),
     ("radius_mm", "circle radius [mm] (table2-circle)"),
@@ -16,6 +16,14 @@ pub const VARIABLES: [(&str, &str); 5] = [
         "initial stiffness estimates over the true stiffness",
     ),
     ("noise_v", "sensor noise [V]"),
+    (
+        "gamma_r",
+        "adaptive backstepping: rigid-body adaptation rate γ_r",
+    ),
+    (
+        "gamma_k",
+        "adaptive backstepping: stiffness adaptation rate Γ_k [N/m³]",
+    ),
 ];
 
 /// One varied figure: `count` values from `from` to `to`.
@@ -115,6 +123,21 @@ impl Scenario {
                     bail!("{p}: --vary noise_v = {value}: must be within 0…1 V");
                 }
                 s.sensor_noise = value;
+            }
+            "gamma_r" | "gamma_k" => {
+                if s.controller != ControllerKind::AdaptiveBackstepping {
+                    bail!(
+                        "{p}: --vary {name}: the scenario's controller is not adaptive-backstepping"
+                    );
+                }
+                if !(value.is_finite() && value >= 0.0) {
+                    bail!("{p}: --vary {name} = {value}: must be ≥ 0");
+                }
+                if name == "gamma_r" {
+                    s.adaptive_gains.gamma_r = value;
+                } else {
+                    s.adaptive_gains.gamma_k = value;
+                }
             }
             other => {
                 let known: Vec<&str> = VARIABLES.iter().map(|v| v.0).collect();
