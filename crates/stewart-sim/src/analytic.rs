@@ -53,7 +53,8 @@ impl Default for AnalyticSettings {
 /// The leg-space model integrated in task space (pose, twist) by
 /// semi-implicit Euler, linearly implicit in the leg springs: `w⁺` from the
 /// momentum balance with the spring force at the predicted lengths, then
-/// `x ⊕= h w⁺`.
+/// `x ⊕= h w⁺`. Like the Rapier plant's implicit motor, this damps the
+/// compliance modes numerically by `ζ ≈ ωh/2`, so both plants ring alike.
 #[derive(Debug, Clone)]
 pub struct AnalyticMechanics {
     model: RigidBodyModel,

@@ -151,7 +151,11 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
     // the rig's inertia: in leg space M q̈ = −K (q − q_eq), so the modes are the
     // eigenvectors of M and ω_k = √(K / m_k), m_k the k-th eigenvalue of M
     // (the mode's effective mass). Each mode is started on its own and its
-    // period measured from zero crossings in the Rapier plant.
+    // period measured from zero crossings in the Rapier plant, its decay from
+    // the amplitude over the first and the last 100 ms of 400 ms. The springs
+    // have no physical damping; the implicit motor's backward-Euler step adds
+    // ζ ≈ ωh/2 per substep h (1.1% at 88 rad/s, 7% at 600 rad/s with h =
+    // 0.25 ms), and no more may show.
     let g = rig();
     let model = RigidBodyModel::new(g.clone());
     let stiffness = PaperActuatorParameters::default().stiffness;
@@ -172,13 +176,13 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
             .pose;
         let mut rapier = RapierMechanics::at_pose(&g, &start, RapierSettings::default());
         let mut crossings = Vec::new();
+        let mut excursions = Vec::new();
         let mut previous = shape.dot(&(rapier.legs().length - q_eq));
         for n in 0..400 {
-            let legs = rapier.legs();
-            let _ = legs;
             let drive = LegDrive::spring(f_eq, Vector6::repeat(stiffness), q_eq);
             rapier.step(&drive, PERIOD).unwrap();
             let x = shape.dot(&(rapier.legs().length - q_eq));
+            excursions.push(x.abs());
             if previous.signum() != x.signum() {
                 crossings.push((n as f64 + previous.abs() / (previous.abs() + x.abs())) * PERIOD);
             }
@@ -192,8 +196,16 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
         let half_periods =
             (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
         let measured = std::f64::consts::PI / half_periods;
+        let peak = |window: &[f64]| window.iter().fold(0.0, |m: f64, v| m.max(*v));
+        let damping = (peak(&excursions[..100]) / peak(&excursions[300..])).ln() / (measured * 0.3);
+        let numerical =
+            measured * PERIOD / RapierSettings::default().solver_iterations as f64 / 2.0;
         println!(
-            "mode {k}: m_eff {m_eff:.1} kg, predicted {predicted:.1} rad/s, measured {measured:.1} rad/s"
+            "mode {k}: m_eff {m_eff:.1} kg, predicted {predicted:.1} rad/s, measured {measured:.1} rad/s, damping ratio {damping:.4} (ωh/2 {numerical:.4})"
+        );
+        assert!(
+            damping <= 1.2 * numerical,
+            "mode {k}: damping ratio {damping}"
         );
         // Measured within 0.5%: the modes couple weakly through the legs'
         // own rotation, which the leg-space mass at the equilibrium holds

@@ -16,7 +16,10 @@
 //! spring held over a 1 ms step is unstable at these stiffnesses (the step
 //! map grows by `√(1 + (ωh)²/2)` per step, ω ≈ 600 rad/s), so the implicit
 //! motor is the stable choice; the compliance modes ring within 0.5% of
-//! `√(K/m)` (tests/plants.rs).
+//! `√(K/m)` and decay with the backward-Euler step's numerical damping,
+//! `ζ ≈ ωh/2` per substep: 1.1% at the 88 rad/s modes, up to 7% at 600 rad/s
+//! with 0.25 ms substeps, where the paper model's springs have none
+//! (tests/plants.rs).
 //!
 //! The closed loops need several Gauss–Seidel passes per substep
 //! ([`RapierSettings::pgs_iterations`]): with one, the joints carry a
