@@ -145,15 +145,15 @@ fn locked_actuators_hold_the_500_kg_payload_at_neutral_without_drift_for_60_s() 
     assert!(gap <= 1e-5);
 }
 
-#[test]
-fn each_compliance_mode_rings_at_its_predicted_frequency() {
+/// Rings each compliance mode on the plant `make` builds at a pose.
+fn ring_compliance_modes<M: Mechanics>(label: &str, substeps: usize, make: impl Fn(&Pose) -> M) {
     // Actuators clamped (qm fixed), the six legs are springs of stiffness K on
     // the rig's inertia: in leg space M q̈ = −K (q − q_eq), so the modes are the
     // eigenvectors of M and ω_k = √(K / m_k), m_k the k-th eigenvalue of M
     // (the mode's effective mass). Each mode is started on its own and its
-    // period measured from zero crossings in the Rapier plant, its decay from
-    // the amplitude over the first and the last 100 ms of 400 ms. The springs
-    // have no physical damping; the implicit motor's backward-Euler step adds
+    // period measured from zero crossings, its decay from the amplitude over
+    // the first and the last 100 ms of 400 ms. The springs have no physical
+    // damping; both plants' implicit spring, a backward-Euler step, adds
     // ζ ≈ ωh/2 per substep h (1.1% at 88 rad/s, 7% at 600 rad/s with h =
     // 0.25 ms), and no more may show.
     let g = rig();
@@ -174,14 +174,14 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
             .solve(&g, &(q_eq + shape * 1e-4), &equilibrium)
             .unwrap()
             .pose;
-        let mut rapier = RapierMechanics::at_pose(&g, &start, RapierSettings::default());
+        let mut plant = make(&start);
         let mut crossings = Vec::new();
         let mut excursions = Vec::new();
-        let mut previous = shape.dot(&(rapier.legs().length - q_eq));
+        let mut previous = shape.dot(&(plant.legs().length - q_eq));
         for n in 0..400 {
             let drive = LegDrive::spring(f_eq, Vector6::repeat(stiffness), q_eq);
-            rapier.step(&drive, PERIOD).unwrap();
-            let x = shape.dot(&(rapier.legs().length - q_eq));
+            plant.step(&drive, PERIOD).unwrap();
+            let x = shape.dot(&(plant.legs().length - q_eq));
             excursions.push(x.abs());
             if previous.signum() != x.signum() {
                 crossings.push((n as f64 + previous.abs() / (previous.abs() + x.abs())) * PERIOD);
@@ -190,7 +190,7 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
         }
         assert!(
             crossings.len() >= 6,
-            "mode {k}: {} crossings",
+            "{label} mode {k}: {} crossings",
             crossings.len()
         );
         let half_periods =
@@ -198,21 +198,33 @@ fn each_compliance_mode_rings_at_its_predicted_frequency() {
         let measured = std::f64::consts::PI / half_periods;
         let peak = |window: &[f64]| window.iter().fold(0.0, |m: f64, v| m.max(*v));
         let damping = (peak(&excursions[..100]) / peak(&excursions[300..])).ln() / (measured * 0.3);
-        let numerical =
-            measured * PERIOD / RapierSettings::default().solver_iterations as f64 / 2.0;
+        let numerical = measured * PERIOD / substeps as f64 / 2.0;
         println!(
-            "mode {k}: m_eff {m_eff:.1} kg, predicted {predicted:.1} rad/s, measured {measured:.1} rad/s, damping ratio {damping:.4} (ωh/2 {numerical:.4})"
+            "{label} mode {k}: m_eff {m_eff:.1} kg, predicted {predicted:.1} rad/s, measured {measured:.1} rad/s, damping ratio {damping:.4} (ωh/2 {numerical:.4})"
         );
         assert!(
             damping <= 1.2 * numerical,
-            "mode {k}: damping ratio {damping}"
+            "{label} mode {k}: damping ratio {damping}"
         );
         // Measured within 0.5%: the modes couple weakly through the legs'
         // own rotation, which the leg-space mass at the equilibrium holds
         // fixed; 2% bounds it.
         assert!(
             (measured / predicted - 1.0).abs() <= 0.02,
-            "mode {k}: {measured} vs {predicted} rad/s"
+            "{label} mode {k}: {measured} vs {predicted} rad/s"
         );
     }
+}
+
+#[test]
+fn each_compliance_mode_rings_at_its_predicted_frequency() {
+    let g = rig();
+    ring_compliance_modes(
+        "rapier",
+        RapierSettings::default().solver_iterations,
+        |pose| RapierMechanics::at_pose(&g, pose, RapierSettings::default()),
+    );
+    ring_compliance_modes("analytic", AnalyticSettings::default().substeps, |pose| {
+        AnalyticMechanics::at_pose(&g, pose, AnalyticSettings::default())
+    });
 }
