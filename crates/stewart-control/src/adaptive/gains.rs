@@ -33,7 +33,7 @@ pub struct AdaptiveGains {
     pub gamma_r: f64,
     /// `Γ_k`, stiffness adaptation (6b), `k̂̇ = Proj(Γ_k z1 s)` [N/m³].
     /// Default 1e12: at 1e13 the estimates follow the sensor noise in `s`
-    /// and the last 10 s of Table 2 are a fifth worse.
+    /// and the worst leg's last 10 s on Table 2 are 29% worse.
     pub gamma_k: f64,
     /// Adaptation of the third stage's stiffness estimate,
     /// `K̂₂̇ = Proj(−γ z1 z̃2)` [N/m³]. Default 1e13.
