@@ -21,8 +21,8 @@ use crate::scenario::vary::{Range, parse_range};
 pub struct Args {
     /// The scenario file to vary (ignored with `--merge`).
     pub scenario: Option<PathBuf>,
-    /// A varied figure `NAME=FROM..TO:COUNT` (see `stewart sweep --help`):
-    /// payload_kg, f, radius_mm, stiffness_factor, noise_v.
+    /// A varied figure `NAME=FROM..TO:COUNT`: payload_kg, f, radius_mm,
+    /// stiffness_factor, noise_v; gamma_r, gamma_k on adaptive-backstepping.
     #[arg(long = "vary", value_name = "NAME=FROM..TO:COUNT")]
     pub vary: Vec<String>,
     /// Draw this many seeded uniform samples in the ranges instead of the grid.
