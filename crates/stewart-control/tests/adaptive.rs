@@ -153,8 +153,10 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
     );
     let gains = AdaptiveGains::default();
     let rated = InertialParameters::from_geometry(&g).theta;
-    let mut adaptive =
-        AdaptiveBackstepping::new(g.clone(), gains, initial.clone(), &rated, NEWTONS_PER_VOLT);
+    let controller = |gains: AdaptiveGains| {
+        AdaptiveBackstepping::new(g.clone(), gains, initial.clone(), &rated, NEWTONS_PER_VOLT)
+    };
+    let mut adaptive = controller(gains);
     let mut extremes = Extremes {
         lowest_stiffness: f64::INFINITY,
         largest_mass: 0.0,
@@ -188,9 +190,7 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
     println!("adaptive, first 10 s in 2 s bins [mm]: {:.4?}", a.profile);
     // The floor the sensors leave: the same run with noise-free channels
     // (12-bit quantisation stays).
-    let mut quiet_controller =
-        AdaptiveBackstepping::new(g.clone(), gains, initial.clone(), &rated, NEWTONS_PER_VOLT);
-    let quiet = fly(&mut quiet_controller, &mut NoObserver, 0.0);
+    let quiet = fly(&mut controller(gains), &mut NoObserver, 0.0);
     println!(
         "adaptive without sensor noise: last 10 s {:.4} mm (ratio {:.1})",
         quiet.last,
@@ -203,14 +203,7 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
         gamma_r: gains.gamma_r / 150.0,
         ..gains
     };
-    let mut slow_controller = AdaptiveBackstepping::new(
-        g.clone(),
-        slow_gains,
-        initial.clone(),
-        &rated,
-        NEWTONS_PER_VOLT,
-    );
-    let slow = fly(&mut slow_controller, &mut NoObserver, noise);
+    let slow = fly(&mut controller(slow_gains), &mut NoObserver, noise);
     println!(
         "adaptive, γ_r = {}: first 10 s {:.4} mm, last 10 s {:.4} mm (ratio {:.1})",
         slow_gains.gamma_r,

@@ -90,13 +90,12 @@ fn q_is_positive_definite_with_the_chosen_gains_along_table2() {
     let unit =
         |rng: &mut ChaCha8Rng| Vector6::from_fn(|_, _| rng.random_range(-1.0..1.0)).normalize();
     let (mut rho1, mut rho2, mut rho3, mut rho4): (f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0);
-    let mut largest_generalised_inertia: f64 = 0.0;
     // λ(M⁻¹M̄) over the circle: the per-mode gains of D5's neglected loop are
     // κ times these.
     let (mut lowest_relative, mut highest_relative): (f64, f64) = (f64::INFINITY, 0.0);
+    let scaled = |m: &Matrix6<f64>| (l_inv * m * l_inv.transpose()).singular_values().max();
     for k in 0..120 {
         let t = 0.5 * k as f64;
-        let scaled = |m: &Matrix6<f64>| (l_inv * m * l_inv.transpose()).singular_values().max();
         let (d_s, d_e) = (linear(t, true), linear(t, false));
         rho1 = rho1.max(scaled(&d_s));
         rho3 = rho3.max(scaled(&d_e));
@@ -104,7 +103,6 @@ fn q_is_positive_definite_with_the_chosen_gains_along_table2() {
         let (p, w) = state(&r.leg[0], &r.leg[1], &traj.pose(&g, t));
         let mass = model.leg_space_terms(&p, &w).unwrap().mass;
         let relative = (l_inv * mass * l_inv.transpose()).symmetric_eigenvalues();
-        largest_generalised_inertia = largest_generalised_inertia.max(relative.max());
         lowest_relative = lowest_relative.min(1.0 / relative.max());
         highest_relative = highest_relative.max(1.0 / relative.min());
         for _ in 0..8 {
@@ -161,7 +159,7 @@ fn q_is_positive_definite_with_the_chosen_gains_along_table2() {
     assert!(fastest < 0.5 * gains.k_z1, "{fastest} /s");
     // ρ1's leading term: Λ times the largest inertia on the circle relative
     // to M̄; the Coriolis part adds a few per cent at the circle's speeds.
-    let leading = lambda * largest_generalised_inertia;
+    let leading = lambda / lowest_relative;
     println!("Λ·λmax(M̄⁻¹M) = {leading:.3} /s");
     assert!(
         (rho1 / margin / leading - 1.0).abs() < 0.1,

@@ -151,8 +151,8 @@ fn ring_compliance_modes<M: Mechanics>(label: &str, substeps: usize, make: impl 
     // the rig's inertia: in leg space M q̈ = −K (q − q_eq), so the modes are the
     // eigenvectors of M and ω_k = √(K / m_k), m_k the k-th eigenvalue of M
     // (the mode's effective mass). Each mode is started on its own and its
-    // period measured from zero crossings, its decay from the amplitude over
-    // the first and the last 100 ms of 400 ms. The springs have no physical
+    // period measured from zero crossings, its decay from the peaks of the
+    // first and the last 100 ms of 400 ms. The springs have no physical
     // damping; both plants' implicit spring, a backward-Euler step, adds
     // ζ ≈ ωh/2 per substep h (1.1% at 88 rad/s, 7% at 600 rad/s with h =
     // 0.25 ms), and no more may show.
@@ -196,8 +196,15 @@ fn ring_compliance_modes<M: Mechanics>(label: &str, substeps: usize, make: impl 
         let half_periods =
             (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
         let measured = std::f64::consts::PI / half_periods;
-        let peak = |window: &[f64]| window.iter().fold(0.0, |m: f64, v| m.max(*v));
-        let damping = (peak(&excursions[..100]) / peak(&excursions[300..])).ln() / (measured * 0.3);
+        // The largest excursion in each window and when it happened: the
+        // decay over the time between the two peaks.
+        let peak = |from: usize, to: usize| {
+            (from..to)
+                .map(|n| (n, excursions[n]))
+                .fold((from, 0.0), |best, x| if x.1 > best.1 { x } else { best })
+        };
+        let (early, late) = (peak(0, 100), peak(300, 400));
+        let damping = (early.1 / late.1).ln() / (measured * (late.0 - early.0) as f64 * PERIOD);
         let numerical = measured * PERIOD / substeps as f64 / 2.0;
         println!(
             "{label} mode {k}: m_eff {m_eff:.1} kg, predicted {predicted:.1} rad/s, measured {measured:.1} rad/s, damping ratio {damping:.4} (ωh/2 {numerical:.4})"
