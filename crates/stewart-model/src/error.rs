@@ -127,3 +127,21 @@ fn describe(violations: &[(Limit, f64)]) -> String {
         .collect::<Vec<_>>()
         .join("; ")
 }
+
+/// A payload mass the model cannot be given.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PayloadError {
+    /// Not a finite mass ≥ 0.
+    #[error("{mass_kg} kg is not a mass (finite, ≥ 0)")]
+    NotAMass {
+        /// The mass asked for [kg].
+        mass_kg: f64,
+    },
+    /// The model has no payload body whose shape could be scaled.
+    #[error("the model has no payload body to scale to {mass_kg} kg")]
+    NoPayload {
+        /// The mass asked for [kg].
+        mass_kg: f64,
+    },
+}

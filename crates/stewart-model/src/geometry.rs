@@ -2,6 +2,7 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
+use crate::error::PayloadError;
 use crate::inertia::MassProperties;
 use crate::pose::Pose;
 
@@ -94,6 +95,32 @@ impl Geometry {
                 .iter()
                 .map(|l| l.cylinder.mass + l.rod.mass)
                 .sum::<f64>()
+    }
+
+    /// The payload at `mass` [kg]: this model's payload body scaled, its
+    /// centre of mass kept and its inertia times `mass / m_payload`. The one
+    /// rule every command, scenario and sweep uses.
+    ///
+    /// # Errors
+    /// [`PayloadError`] for a mass that is not finite and ≥ 0, or a mass
+    /// above zero on a model without a payload body.
+    pub fn payload_scaled_to(&self, mass: f64) -> Result<MassProperties, PayloadError> {
+        if !(mass.is_finite() && mass >= 0.0) {
+            return Err(PayloadError::NotAMass { mass_kg: mass });
+        }
+        let base = self.payload;
+        if base.mass <= 0.0 {
+            return if mass == 0.0 {
+                Ok(base)
+            } else {
+                Err(PayloadError::NoPayload { mass_kg: mass })
+            };
+        }
+        Ok(MassProperties {
+            mass,
+            center_of_mass: base.center_of_mass,
+            inertia_at_com: base.inertia_at_com * (mass / base.mass),
+        })
     }
 
     /// Shortest leg lengths of all six legs [m].

@@ -32,7 +32,7 @@ pub mod workspace;
 
 /// The types and functions most callers need.
 pub mod prelude {
-    pub use crate::error::{KinematicsError, ModelError};
+    pub use crate::error::{KinematicsError, ModelError, PayloadError};
     pub use crate::geometry::{Geometry, LEG_COUNT, Leg};
     pub use crate::kinematics::{ForwardKinematics, leg_jacobian, leg_lengths, leg_rates};
     pub use crate::pose::{Pose, Twist};

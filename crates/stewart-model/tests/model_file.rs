@@ -180,3 +180,28 @@ fn unreachable_pose_names_the_violated_limit() {
         other => panic!("expected Unreachable, got {other:?}"),
     }
 }
+
+/// Issue 16: one payload rule, which refuses what cannot be scaled.
+#[test]
+fn payload_scales_its_inertia_keeps_its_centre_and_refuses_a_model_without_one() {
+    let g = common::reference_rig();
+    let half = g.payload_scaled_to(0.5 * g.payload.mass).unwrap();
+    assert_eq!(half.mass, 0.5 * g.payload.mass);
+    assert_eq!(half.center_of_mass, g.payload.center_of_mass);
+    assert!((half.inertia_at_com * 2.0 - g.payload.inertia_at_com).norm() < 1e-12);
+    assert_eq!(g.payload_scaled_to(0.0).unwrap().inertia_at_com.norm(), 0.0);
+    for bad in [-1.0, f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            g.payload_scaled_to(bad),
+            Err(stewart_model::error::PayloadError::NotAMass { .. })
+        ));
+    }
+    let mut bare = g.clone();
+    bare.payload = stewart_model::inertia::MassProperties::zero();
+    let e = bare.payload_scaled_to(300.0).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the model has no payload body to scale to 300 kg"
+    );
+    assert_eq!(bare.payload_scaled_to(0.0).unwrap().mass, 0.0);
+}
