@@ -1,15 +1,12 @@
-//! The `stewart` command: kinematics, workspace and (later) scenario runs of a
-//! hydraulic Stewart platform test bench.
+//! The `stewart` command: scenario runs, sweeps, benchmarks, kinematics and
+//! workspace of a hydraulic Stewart platform test bench. The work is done by
+//! the `stewart-app` library; this crate holds flags, printing and exit codes.
 //!
 //! Exit codes: 0 success (or every pass criterion met), 1 a pass criterion
 //! failed, 2 an error (bad input, unreachable pose, failed run).
 
+mod args;
 mod commands;
-mod model;
-mod recording;
-mod runner;
-mod scenario;
-mod units;
 
 use std::process::ExitCode;
 

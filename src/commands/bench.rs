@@ -10,26 +10,19 @@ use std::time::Instant;
 
 use anyhow::Result;
 use nalgebra::{Vector3, Vector6};
-use stewart_control::adaptive::{AdaptiveBackstepping, AdaptiveGains, Estimates};
-use stewart_control::pid::{LegPid, PidGains};
-use stewart_control::trajectory::Trajectory;
-use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
+use stewart_app::perf::{
+    PlantPeriod, adaptive_controller, controller_case, pid_controller, plant_cases,
+};
+use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::kinematics::{ForwardKinematics, leg_lengths};
 use stewart_model::pose::Twist;
 use stewart_rig::controller::Controller;
 use stewart_rig::sample::SensorSample;
-use stewart_sim::actuator::PaperActuatorParameters;
-use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
-use stewart_sim::hydraulics::HydraulicParameters;
-use stewart_sim::mechanics::Mechanics;
-use stewart_sim::plant::{HydraulicPlant, PaperPlant};
-use stewart_sim::rapier::{RapierMechanics, RapierSettings};
-use stewart_sim::sensor::SensorSettings;
 
-use crate::model::ModelArg;
-use crate::recording::{DEFAULT_RATE, RecordingOptions, RerunTarget};
-use crate::runner::run_scenario;
-use crate::scenario::Scenario;
+use crate::args::ModelArg;
+use stewart_app::recording::{DEFAULT_RATE, RecordingOptions, RerunTarget};
+use stewart_app::runner::{RunHooks, run_scenario};
+use stewart_app::scenario::Scenario;
 
 /// Flags of `stewart bench`.
 #[derive(Debug, clap::Args)]
@@ -68,28 +61,6 @@ fn time_per_call(mut f: impl FnMut()) -> f64 {
     samples[samples.len() / 2]
 }
 
-fn hydraulic_period<M: Mechanics>(
-    mechanics: M,
-    g: &stewart_model::geometry::Geometry,
-) -> Result<f64> {
-    let sensors = SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max);
-    let parameters = HydraulicParameters::reference();
-    let (mut plant, hold) =
-        HydraulicPlant::settled_hydraulic(mechanics, g, parameters, sensors, 1e-3)?;
-    let rated = parameters.valve.rated_current;
-    let mut k = 0u64;
-    Ok(time_per_call(|| {
-        k += 1;
-        let phase = k as f64 * 2e-3 * std::f64::consts::PI;
-        plant
-            .step(&(hold + Vector6::repeat(0.01 * rated * phase.sin())))
-            .expect("plant steps");
-        let truth = plant.truth();
-        black_box(plant.sample_of(&truth));
-        black_box(plant.pressures_of(&truth));
-    }))
-}
-
 /// Share of run time [–] that saving a Rerun recording adds to the
 /// paper circle (10 s, Rapier, adaptive): the median of three runs each way.
 fn recording_overhead() -> Result<f64> {
@@ -116,7 +87,11 @@ fn recording_overhead() -> Result<f64> {
         let mut times = Vec::new();
         for _ in 0..3 {
             let start = Instant::now();
-            run_scenario(&scenario, &dir.join("out"), &stop, true, with)?;
+            let mut hooks = RunHooks {
+                observer: None,
+                recording: with,
+            };
+            run_scenario(&scenario, &dir.join("out"), &stop, &mut hooks)?;
             times.push(start.elapsed().as_secs_f64());
         }
         times.sort_by(f64::total_cmp);
@@ -126,25 +101,6 @@ fn recording_overhead() -> Result<f64> {
     let with = timed(Some(&recording))?;
     std::fs::remove_dir_all(&dir)?;
     Ok(with / without - 1.0)
-}
-
-fn plant_period<M: Mechanics>(mechanics: M, g: &stewart_model::geometry::Geometry) -> Result<f64> {
-    let sensors = SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max);
-    let mut plant = PaperPlant::settled(
-        mechanics,
-        g,
-        [PaperActuatorParameters::default(); 6],
-        sensors,
-        1e-3,
-    )?;
-    let hold = plant.truth().leg_forces;
-    let mut k = 0u64;
-    Ok(time_per_call(|| {
-        k += 1;
-        let tau = hold + Vector6::repeat(50.0 * (k as f64 * 2e-3 * std::f64::consts::PI).sin());
-        plant.step(&tau).expect("plant steps");
-        black_box(plant.sample());
-    }))
 }
 
 /// Runs the command.
@@ -162,24 +118,11 @@ pub fn run(args: &Args) -> Result<ExitCode> {
     };
     let nu = Vector6::new(0.1, -0.1, 0.05, 0.0, 0.02, -0.03);
     let fk = ForwardKinematics::default();
-    let traj = Trajectory::table2();
-    let reference = traj.reference(&g, 12.3);
-    let sample = SensorSample {
-        time: 12.3,
-        leg_length: leg_lengths(&g, &traj.pose(&g, 12.3)),
-        leg_rate: reference.leg[1],
-        dropped: [false; 6],
-        deflection: Some(Vector6::repeat(3.6e-5)),
-        deflection_rate: Some(Vector6::zeros()),
-        chamber_pressure: None,
-        supply_pressure: None,
-    };
-    let theta = InertialParameters::from_geometry(&g).theta;
-    let initial = Estimates::uniform(theta, 2.8e7, 20.0, 4000.0);
-    let mut adaptive =
-        AdaptiveBackstepping::new(g.clone(), AdaptiveGains::default(), initial, &theta, 1000.0);
-    let mut pid = LegPid::new(model.clone(), PidGains::default(), 1000.0);
-    let mut time = 12.3;
+    let case = controller_case(&g);
+    let (sample, reference) = (case.sample, case.reference);
+    let mut adaptive = adaptive_controller(&g);
+    let mut pid = pid_controller(&g);
+    let mut time = sample.time;
     let mut rows: Vec<(&str, f64, Option<f64>, bool)> = vec![
         (
             "ik: pose -> six leg lengths",
@@ -223,30 +166,17 @@ pub fn run(args: &Args) -> Result<ExitCode> {
             false,
         ),
     ];
-    rows.push((
-        "plant: Rapier, one 1 ms period",
-        plant_period(RapierMechanics::new(&g, RapierSettings::default()), &g)?,
-        Some(1e-3 / 50.0),
-        true,
-    ));
-    rows.push((
-        "plant: analytic, one 1 ms period",
-        plant_period(AnalyticMechanics::new(&g, AnalyticSettings::default()), &g)?,
-        Some(1e-3 / 2000.0),
-        true,
-    ));
-    rows.push((
-        "plant: Rapier + hydraulic legs, 1 ms",
-        hydraulic_period(RapierMechanics::new(&g, RapierSettings::default()), &g)?,
-        Some(1e-3 / 20.0),
-        true,
-    ));
-    rows.push((
-        "plant: analytic + hydraulic legs, 1 ms",
-        hydraulic_period(AnalyticMechanics::new(&g, AnalyticSettings::default()), &g)?,
-        Some(1e-3 / 500.0),
-        true,
-    ));
+    for plant in plant_cases(&g) {
+        let mut rig = PlantPeriod::start(&plant)?;
+        rows.push((
+            plant.description,
+            time_per_call(|| {
+                black_box(rig.run_one());
+            }),
+            plant.target_factor.map(|f| 1e-3 / f),
+            true,
+        ));
+    }
     // The recording's cost is a share of a real run, not a time per call.
     let overhead = recording_overhead()?;
     const OVERHEAD_TARGET: f64 = 0.20;

@@ -2,14 +2,13 @@
 
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use stewart_model::dynamics::RigidBodyModel;
-use stewart_model::inertia::MassProperties;
 use stewart_model::pose::Twist;
 use stewart_model::workspace::check_reachable;
 
-use crate::model::ModelArg;
-use crate::units::{parse_list, pose_from_mm_deg, si_from_mm_deg};
+use crate::args::ModelArg;
+use stewart_app::units::{parse_list, pose_from_mm_deg, si_from_mm_deg};
 
 /// Flags of `stewart dynamics`.
 #[derive(Debug, clap::Args)]
@@ -52,23 +51,11 @@ pub fn run(args: &Args) -> Result<ExitCode> {
     let twist_rate = si_from_mm_deg(&parse_list::<6>("--acceleration", &args.acceleration)?);
     let mut model = RigidBodyModel::new(geometry);
     if let Some(mass) = args.payload_kg {
-        if !(mass.is_finite() && mass >= 0.0) {
-            bail!("--payload-kg: {mass} kg is not a mass (finite, ≥ 0)");
-        }
-        let payload = model.geometry().payload;
-        let scale = if payload.mass > 0.0 {
-            mass / payload.mass
-        } else {
-            0.0
-        };
-        if mass > 0.0 && payload.mass == 0.0 {
-            bail!("--payload-kg: the model has no payload body to scale to {mass} kg");
-        }
-        model.set_payload(&MassProperties {
-            mass,
-            center_of_mass: payload.center_of_mass,
-            inertia_at_com: payload.inertia_at_com * scale,
-        });
+        let payload = model
+            .geometry()
+            .payload_scaled_to(mass)
+            .map_err(|e| anyhow::anyhow!("--payload-kg: {e}"))?;
+        model.set_payload(&payload);
     }
     let forces = model.inverse_dynamics(&pose, &twist, &twist_rate)?;
     if args.json {

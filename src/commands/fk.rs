@@ -6,8 +6,8 @@ use anyhow::{Result, bail};
 use nalgebra::Vector6;
 use stewart_model::kinematics::ForwardKinematics;
 
-use crate::model::ModelArg;
-use crate::units::{parse_list, pose_to_mm_deg};
+use crate::args::ModelArg;
+use stewart_app::units::{parse_list, pose_to_mm_deg};
 
 /// Flags of `stewart fk`.
 #[derive(Debug, clap::Args)]

@@ -6,8 +6,8 @@ use anyhow::{Context, Result};
 use stewart_model::kinematics::leg_lengths;
 use stewart_model::workspace::{binding_limit, check_reachable};
 
-use crate::model::ModelArg;
-use crate::units::{parse_list, pose_from_mm_deg};
+use crate::args::ModelArg;
+use stewart_app::units::{parse_list, pose_from_mm_deg};
 
 /// Flags of `stewart ik`.
 #[derive(Debug, clap::Args)]

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
+mod progress;
 pub mod run;
 pub mod sweep;
 pub mod workspace;

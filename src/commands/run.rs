@@ -8,9 +8,11 @@ use std::sync::atomic::AtomicBool;
 
 use anyhow::{Context, Result};
 
-use crate::recording::RerunArgs;
-use crate::runner::run_scenario;
-use crate::scenario::Scenario;
+use crate::args::RerunArgs;
+use stewart_app::runner::{RunHooks, run_scenario};
+
+use super::progress::Progress;
+use stewart_app::scenario::Scenario;
 
 /// Flags of `stewart run`.
 #[derive(Debug, clap::Args)]
@@ -41,8 +43,14 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         signal_hook::flag::register(signal, stop.clone())
             .context("installing the signal handler")?;
     }
-    let quiet = !std::io::stderr().is_terminal();
-    let metrics = run_scenario(&scenario, &out, &stop, quiet, recording.as_ref())?;
+    let mut progress = Progress::new(&scenario, !std::io::stderr().is_terminal());
+    let mut hooks = RunHooks {
+        observer: Some(&mut progress),
+        recording: recording.as_ref(),
+    };
+    let metrics = run_scenario(&scenario, &out, &stop, &mut hooks);
+    progress.finish();
+    let metrics = metrics?;
     let m = &metrics.json;
     println!(
         "{}: {} after {:.1} s simulated ({:.0}x real time); worst leg RMS error {:.4} mm; {}",
@@ -70,7 +78,9 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         );
     }
     println!("metrics: {}", out.join("metrics.json").display());
-    if let Some(crate::recording::RerunTarget::Save(path)) = recording.as_ref().map(|r| &r.target) {
+    if let Some(stewart_app::recording::RerunTarget::Save(path)) =
+        recording.as_ref().map(|r| &r.target)
+    {
         println!("recording: {}", path.display());
     }
     Ok(if metrics.pass {

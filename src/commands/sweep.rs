@@ -11,10 +11,11 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use crate::recording::{RecordingOptions, RerunArgs};
-use crate::runner::run_scenario;
-use crate::scenario::Scenario;
-use crate::scenario::vary::{Range, parse_range};
+use crate::args::RerunArgs;
+use stewart_app::recording::RecordingOptions;
+use stewart_app::runner::{RunHooks, run_scenario};
+use stewart_app::scenario::Scenario;
+use stewart_app::scenario::vary::{Range, parse_range};
 
 /// Flags of `stewart sweep`.
 #[derive(Debug, clap::Args)]
@@ -167,13 +168,11 @@ pub fn run(args: &Args) -> Result<ExitCode> {
                 target: r.target.for_run(&s.name),
                 rate: r.rate,
             });
-            let m = run_scenario(
-                s,
-                &out.join(format!("run-{i:04}")),
-                &stop,
-                true,
-                recording.as_ref(),
-            )?;
+            let mut hooks = RunHooks {
+                observer: None,
+                recording: recording.as_ref(),
+            };
+            let m = run_scenario(s, &out.join(format!("run-{i:04}")), &stop, &mut hooks)?;
             bar.inc(1);
             Ok((*i, values.clone(), m.json))
         })

@@ -6,7 +6,7 @@ use anyhow::Result;
 use stewart_model::reference::{TABLE1_EXCURSIONS, relative_deviation};
 use stewart_model::workspace::table1_excursions;
 
-use crate::model::ModelArg;
+use crate::args::ModelArg;
 
 /// Flags of `stewart workspace`.
 #[derive(Debug, clap::Args)]

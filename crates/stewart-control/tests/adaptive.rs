@@ -24,10 +24,9 @@ use stewart_model::geometry::Geometry;
 use stewart_model::inertia::MassProperties;
 use stewart_rig::prelude::*;
 use stewart_sim::actuator::PaperActuatorParameters;
-use stewart_sim::plant::PaperPlant;
-use stewart_sim::rapier::{RapierMechanics, RapierSettings};
-use stewart_sim::rig::SimRig;
-use stewart_sim::sensor::SensorSettings;
+use stewart_sim::rapier::RapierSettings;
+use stewart_sim::rig::{MechanicsChoice, SimRigBuilder, TruthLog};
+use stewart_sim::sensors::SensorSettings;
 
 const NOMINAL_STIFFNESS: f64 = 4.0e7;
 const NEWTONS_PER_VOLT: f64 = 1000.0;
@@ -82,22 +81,18 @@ struct Flight {
 fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer, noise_volts: f64) -> Flight {
     let g = rig();
     let traj = Trajectory::table2();
-    let sensors = SensorSettings {
-        seed: 3,
-        noise_volts,
-        ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
-    };
-    let mechanics = RapierMechanics::at_pose(&g, &traj.pose(&g, 0.0), RapierSettings::default());
-    let plant = PaperPlant::settled(
-        mechanics,
-        &g,
-        [PaperActuatorParameters::default(); 6],
-        sensors,
-        1e-3,
-    )
-    .unwrap();
-    let mut sim = SimRig::new(plant, &g, NEWTONS_PER_VOLT);
-    sim.record_truth();
+    let mut sim = SimRigBuilder::new(&g)
+        .start_at(traj.pose(&g, 0.0))
+        .mechanics(MechanicsChoice::Rapier(RapierSettings::default()))
+        .with_sensors(|s| {
+            s.seed = 3;
+            s.noise_volts = noise_volts;
+        })
+        .newtons_per_volt(NEWTONS_PER_VOLT)
+        .build_unsupervised()
+        .unwrap();
+    let log = TruthLog::new();
+    sim.observe_truth(Box::new(log.clone()));
     let mut rig = Supervisor::new(sim, SafetyConfig::default());
     // Simulated time: a generous deadline, so a busy CI machine is no fault.
     let config = LoopConfig {
@@ -115,7 +110,9 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer, noise_vol
     .unwrap();
     let (mut first, mut last) = ((0.0, 0usize), (0.0, 0usize));
     let mut bins = [(0.0, 0usize); 5];
-    for t in rig.inner().truth_log().iter().take(report.periods) {
+    let controlled = log.controlled();
+    assert_eq!(controlled.len(), report.periods);
+    for t in &controlled {
         let e2 = (traj.reference(&g, t.time).leg[0] - t.legs.length).norm_squared() / 6.0;
         if t.time < 10.0 {
             first = (first.0 + e2, first.1 + 1);

@@ -12,11 +12,7 @@ use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::inertia::MassProperties;
 use stewart_rig::prelude::*;
-use stewart_sim::actuator::PaperActuatorParameters;
-use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
-use stewart_sim::plant::PaperPlant;
-use stewart_sim::rig::SimRig;
-use stewart_sim::sensor::SensorSettings;
+use stewart_sim::rig::SimRigBuilder;
 
 const NEWTONS_PER_VOLT: f64 = 1000.0;
 
@@ -67,22 +63,12 @@ impl Observer for ErrorRms {
 fn run_circle(controller: &mut dyn Controller) -> (f64, f64, RunOutcome) {
     let g = rig();
     let traj = Trajectory::table2();
-    let sensors = SensorSettings {
-        seed: 3,
-        ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
-    };
-    let plant = PaperPlant::settled(
-        AnalyticMechanics::at_pose(&g, &traj.pose(&g, 0.0), AnalyticSettings::default()),
-        &g,
-        [PaperActuatorParameters::default(); 6],
-        sensors,
-        1e-3,
-    )
-    .unwrap();
-    let mut rig = Supervisor::new(
-        SimRig::new(plant, &g, NEWTONS_PER_VOLT),
-        SafetyConfig::default(),
-    );
+    let mut rig = SimRigBuilder::new(&g)
+        .start_at(traj.pose(&g, 0.0))
+        .with_sensors(|s| s.seed = 3)
+        .newtons_per_volt(NEWTONS_PER_VOLT)
+        .build()
+        .unwrap();
     struct Dyn<'a>(&'a mut dyn Controller);
     impl Controller for Dyn<'_> {
         fn update(&mut self, s: &SensorSample, r: &Reference) -> ValveCommand {

@@ -5,8 +5,8 @@
 //! `cargo run --release -p stewart-sim --example paper_equivalent`
 
 use nalgebra::Vector6;
-use stewart_sim::hydraulics::paper::paper_equivalent;
-use stewart_sim::hydraulics::{HydraulicActuators, HydraulicParameters};
+use stewart_sim::actuator::hydraulic::paper::paper_equivalent;
+use stewart_sim::actuator::hydraulic::{HydraulicActuators, HydraulicParameters};
 
 fn main() {
     let path = concat!(

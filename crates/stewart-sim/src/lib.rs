@@ -7,10 +7,8 @@
 pub mod actuator;
 pub mod analytic;
 pub mod error;
-pub mod hydraulics;
 pub mod mechanics;
 pub mod plant;
-pub mod pressure_sensor;
 pub mod rapier;
 pub mod rig;
-pub mod sensor;
+pub mod sensors;

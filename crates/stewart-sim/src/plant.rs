@@ -7,12 +7,11 @@ use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::pose::{Pose, Twist};
 
-use crate::actuator::{PaperActuator, PaperActuatorParameters};
+use crate::actuator::hydraulic::{HydraulicActuators, HydraulicParameters, HydraulicTruth};
+use crate::actuator::{Actuators, PaperActuator, PaperActuatorParameters};
 use crate::error::SimError;
-use crate::hydraulics::{HydraulicActuators, HydraulicFault, HydraulicParameters, HydraulicTruth};
-use crate::mechanics::{LegDrive, LegMotion, Mechanics};
-use crate::pressure_sensor::{PressureSample, PressureSensors};
-use crate::sensor::{LegSample, LegSensors, SensorSettings};
+use crate::mechanics::{LegMotion, Mechanics};
+use crate::sensors::{LegSample, LegSensors, PressureSample, PressureSensors, SensorSettings};
 
 /// Everything the simulation knows, for the recorder and for tests. A
 /// controller never sees this, only [`LegSample`]s.
@@ -33,123 +32,13 @@ pub struct PlantTruth {
     pub actuator_velocity: Vector6<f64>,
     /// Axial leg forces [N]: `K (qm − q)`, or oil force less friction.
     pub leg_forces: Vector6<f64>,
+    /// Leg stiffness `K` [N/m]: the paper's constant, or the hydraulic
+    /// stiffness `K_h(q)` of the chambers now.
+    pub leg_stiffness: Vector6<f64>,
     /// Largest loop-closure gap [m].
     pub closure_gap: f64,
     /// Pressures, spools and supply of a hydraulic plant.
     pub hydraulics: Option<HydraulicTruth>,
-}
-
-/// The actuator side of a plant: turns its input (per leg, in the unit the
-/// servo amplifier delivers) into what drives the mechanics.
-pub trait Actuators {
-    /// What drives the mechanics over the next step from `legs`.
-    fn drive(&self, legs: &LegMotion) -> LegDrive;
-
-    /// Advances by `dt` [s] with `input` held, the legs having moved from
-    /// `before` to `after` in the mechanics' step.
-    ///
-    /// # Errors
-    /// [`SimError`] when the state stops being finite.
-    fn advance(
-        &mut self,
-        input: &Vector6<f64>,
-        before: &LegMotion,
-        after: &LegMotion,
-        dt: f64,
-    ) -> Result<(), SimError>;
-
-    /// Axial leg forces [N] at `legs`.
-    fn leg_forces(&self, legs: &LegMotion) -> Vector6<f64>;
-
-    /// Actuator positions `qm` [m] and velocities `q̇m` [m/s] at `legs`.
-    fn actuator_state(&self, legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>);
-
-    /// The hydraulic state, where there is one.
-    fn hydraulics(&self, legs: &LegMotion) -> Option<HydraulicTruth>;
-
-    /// Injects a hydraulic fault; false where there are no hydraulics.
-    fn inject(&mut self, fault: &HydraulicFault) -> bool;
-}
-
-impl Actuators for PaperActuator {
-    fn drive(&self, _legs: &LegMotion) -> LegDrive {
-        // The anchor `qm` held over the step: extrapolating it with `q̇m`
-        // rings the actuator mode (√(K/Jm) ≈ 1400 rad/s, ωh = 1.4), which
-        // the step cannot resolve; the exact actuator step then catches up.
-        LegDrive::spring(
-            Vector6::zeros(),
-            Vector6::from_fn(|i, _| self.parameters()[i].stiffness),
-            *self.position(),
-        )
-    }
-
-    fn advance(
-        &mut self,
-        input: &Vector6<f64>,
-        _before: &LegMotion,
-        after: &LegMotion,
-        dt: f64,
-    ) -> Result<(), SimError> {
-        self.step(input, &after.length, dt);
-        Ok(())
-    }
-
-    fn leg_forces(&self, legs: &LegMotion) -> Vector6<f64> {
-        PaperActuator::leg_forces(self, &legs.length)
-    }
-
-    fn actuator_state(&self, _legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>) {
-        (*self.position(), *self.velocity())
-    }
-
-    fn hydraulics(&self, _legs: &LegMotion) -> Option<HydraulicTruth> {
-        None
-    }
-
-    fn inject(&mut self, _fault: &HydraulicFault) -> bool {
-        false
-    }
-}
-
-impl Actuators for HydraulicActuators {
-    fn drive(&self, legs: &LegMotion) -> LegDrive {
-        HydraulicActuators::drive(self, legs)
-    }
-
-    fn advance(
-        &mut self,
-        input: &Vector6<f64>,
-        before: &LegMotion,
-        after: &LegMotion,
-        dt: f64,
-    ) -> Result<(), SimError> {
-        HydraulicActuators::advance(self, input, before, after, dt)
-    }
-
-    fn leg_forces(&self, _legs: &LegMotion) -> Vector6<f64> {
-        HydraulicActuators::leg_forces(self)
-    }
-
-    fn actuator_state(&self, legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>) {
-        let rate = self.force_rate();
-        let mut position = legs.length;
-        let mut velocity = legs.rate;
-        for i in 0..6 {
-            let k = self.stiffness(i, legs.length[i]);
-            position[i] += self.oil_force(i) / k;
-            velocity[i] += rate[i] / k;
-        }
-        (position, velocity)
-    }
-
-    fn hydraulics(&self, legs: &LegMotion) -> Option<HydraulicTruth> {
-        Some(self.truth(legs))
-    }
-
-    fn inject(&mut self, fault: &HydraulicFault) -> bool {
-        HydraulicActuators::inject(self, fault);
-        true
-    }
 }
 
 /// A plant: mechanics `M` driven by actuators `A`, stepped at a fixed period.
@@ -333,6 +222,7 @@ impl<M: Mechanics, A: Actuators> Plant<M, A> {
             actuator_position,
             actuator_velocity,
             leg_forces: self.actuators.leg_forces(&legs),
+            leg_stiffness: self.actuators.leg_stiffness(&legs),
             closure_gap: self.mechanics.closure_gap(),
             hydraulics: self.actuators.hydraulics(&legs),
         }

@@ -7,14 +7,14 @@ use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::kinematics::ForwardKinematics;
 use stewart_model::pose::Pose;
+use stewart_sim::actuator::hydraulic::oil::ATMOSPHERIC_PRESSURE;
+use stewart_sim::actuator::hydraulic::paper::paper_equivalent;
+use stewart_sim::actuator::hydraulic::{HydraulicActuators, HydraulicParameters};
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
-use stewart_sim::hydraulics::oil::ATMOSPHERIC_PRESSURE;
-use stewart_sim::hydraulics::paper::paper_equivalent;
-use stewart_sim::hydraulics::{HydraulicActuators, HydraulicParameters};
 use stewart_sim::mechanics::{LegMotion, Mechanics};
 use stewart_sim::plant::{HydraulicPlant, PlantTruth};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
-use stewart_sim::sensor::SensorSettings;
+use stewart_sim::sensors::SensorSettings;
 
 mod common;
 use common::{rig, still};

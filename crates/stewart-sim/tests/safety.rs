@@ -12,11 +12,8 @@ use stewart_model::kinematics::{leg_lengths, leg_rates};
 use stewart_model::pose::Twist;
 use stewart_rig::prelude::*;
 use stewart_rig::supervisor::FaultReason;
-use stewart_sim::actuator::PaperActuatorParameters;
-use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
-use stewart_sim::plant::PaperPlant;
-use stewart_sim::rig::SimRig;
-use stewart_sim::sensor::{SensorFault, SensorSettings};
+use stewart_sim::rig::{MechanicsChoice, SimRigBuilder, SimulatedRig};
+use stewart_sim::sensors::SensorFault;
 
 mod common;
 use common::rig;
@@ -27,25 +24,19 @@ const NEWTONS_PER_VOLT: f64 = 1000.0;
 /// machine's scheduling is no fault; the deadline test sleeps past it.
 const TEST_DEADLINE: f64 = 1.0;
 
-fn sim_rig(g: &Geometry) -> SimRig<AnalyticMechanics> {
-    let mechanics = AnalyticMechanics::new(g, AnalyticSettings::default());
-    let sensors = SensorSettings {
-        seed: 7,
-        ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
-    };
-    let plant = PaperPlant::settled(
-        mechanics,
-        g,
-        [PaperActuatorParameters::default(); 6],
-        sensors,
-        1e-3,
-    )
-    .unwrap();
-    SimRig::new(plant, g, NEWTONS_PER_VOLT)
+/// The analytic paper-model rig at the neutral pose, sensor seed 7.
+fn builder(g: &Geometry) -> SimRigBuilder {
+    SimRigBuilder::new(g)
+        .with_sensors(|s| s.seed = 7)
+        .newtons_per_volt(NEWTONS_PER_VOLT)
 }
 
-fn supervised(g: &Geometry) -> Supervisor<SimRig<AnalyticMechanics>> {
-    Supervisor::new(sim_rig(g), SafetyConfig::default())
+fn sim_rig(g: &Geometry) -> SimulatedRig {
+    builder(g).build_unsupervised().unwrap()
+}
+
+fn supervised(g: &Geometry) -> Supervisor<SimulatedRig> {
+    builder(g).build().unwrap()
 }
 
 /// Per-leg PD about the static forces: the kind of controller a rig ships with.
@@ -127,7 +118,7 @@ fn heave(g: &Geometry, amplitude: f64) -> impl Fn(f64) -> Reference + '_ {
 /// no leg within 1 mm of an end stop at any time, the expected event.
 fn run_and_check(
     g: &Geometry,
-    rig: &mut Supervisor<SimRig<AnalyticMechanics>>,
+    rig: &mut Supervisor<SimulatedRig>,
     controller: &mut LegPd,
     reference: &dyn Fn(f64) -> Reference,
     stop: &AtomicBool,
@@ -182,7 +173,7 @@ fn expect_fault(report: &RunReport, leg: Option<usize>, check: impl Fn(&FaultRea
     }
 }
 
-fn assert_parked(g: &Geometry, rig: &Supervisor<SimRig<AnalyticMechanics>>) {
+fn assert_parked(g: &Geometry, rig: &Supervisor<SimulatedRig>) {
     let q = rig.inner().truth().legs.length;
     for i in 0..6 {
         let target = g.legs[i].length_min + SafetyConfig::default().park_margin;
@@ -332,7 +323,7 @@ fn run_with_sensor_fault(fault: SensorFault) -> (RunReport, Geometry) {
     // The loop owns the rig while it runs, so the fault goes in through a
     // wrapper rig that injects it when the flag rises.
     struct Injecting {
-        rig: SimRig<AnalyticMechanics>,
+        rig: SimulatedRig,
         pending: Arc<AtomicBool>,
         fault: SensorFault,
         done: bool,
@@ -552,24 +543,12 @@ fn dropping_an_active_supervisor_zeroes_the_outputs_even_when_unwinding() {
 
 #[test]
 fn controller_panic_parks_the_rapier_plant_too() {
-    use stewart_sim::rapier::{RapierMechanics, RapierSettings};
+    use stewart_sim::rapier::RapierSettings;
     let g = rig();
-    let sensors = SensorSettings {
-        seed: 7,
-        ..SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max)
-    };
-    let plant = PaperPlant::settled(
-        RapierMechanics::new(&g, RapierSettings::default()),
-        &g,
-        [PaperActuatorParameters::default(); 6],
-        sensors,
-        1e-3,
-    )
-    .unwrap();
-    let mut rig = Supervisor::new(
-        SimRig::new(plant, &g, NEWTONS_PER_VOLT),
-        SafetyConfig::default(),
-    );
+    let mut rig = builder(&g)
+        .mechanics(MechanicsChoice::Rapier(RapierSettings::default()))
+        .build()
+        .unwrap();
     let mut c = LegPd {
         fail_at: Some((0.5, "panic")),
         ..LegPd::new(&g)

@@ -14,6 +14,7 @@ use stewart_model::dynamics::{InertialParameters, PARAMETER_COUNT, Theta};
 use stewart_model::geometry::Geometry;
 use stewart_rig::prelude::*;
 use stewart_sim::plant::PlantTruth;
+use stewart_sim::rig::TruthObserver;
 
 use super::TIMELINE;
 use super::scene::Scene;
@@ -141,24 +142,14 @@ impl TruthRecorder {
         })
     }
 
-    /// Logs `truth` if it is due; `stiffness` gives the plant's true leg
-    /// stiffness [N/m] from it.
-    pub fn record(&mut self, truth: &PlantTruth, stiffness: &dyn Fn(&PlantTruth) -> Vector6<f64>) {
-        if !self.decimator.due(truth.time) {
-            return;
-        }
-        let result = self.log(truth, &stiffness(truth));
-        keep(&self.errors, result);
-    }
-
-    fn log(&self, truth: &PlantTruth, stiffness: &Vector6<f64>) -> Result<()> {
+    fn log(&self, truth: &PlantTruth) -> Result<()> {
         let s = &self.stream;
         s.set_duration_secs(TIMELINE, truth.time);
         let desired = self.trajectory.pose(&self.geometry, truth.time);
         self.scene.log(s, truth, &desired)?;
         six(s, "legs/length/actual", &truth.legs.length)?;
         six(s, "legs/force", &truth.leg_forces)?;
-        six(s, "truth/stiffness", stiffness)?;
+        six(s, "truth/stiffness", &truth.leg_stiffness)?;
         s.log(
             "truth/payload_mass_estimate_kg",
             &rerun::Scalars::single(self.true_mass),
@@ -176,6 +167,18 @@ impl TruthRecorder {
             )?;
         }
         Ok(())
+    }
+}
+
+/// The truth side: an observer of the simulated rig, every period that is
+/// due, parking included.
+impl TruthObserver for TruthRecorder {
+    fn on_truth(&mut self, truth: &PlantTruth, _phase: Lifecycle) {
+        if !self.decimator.due(truth.time) {
+            return;
+        }
+        let result = self.log(truth);
+        keep(&self.errors, result);
     }
 }
 

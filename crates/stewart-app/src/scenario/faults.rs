@@ -4,12 +4,12 @@
 use std::path::Path;
 
 use anyhow::Result;
-use stewart_sim::hydraulics::HydraulicFault;
-use stewart_sim::hydraulics::oil::ATMOSPHERIC_PRESSURE;
+use stewart_sim::actuator::hydraulic::HydraulicFault;
+use stewart_sim::actuator::hydraulic::oil::ATMOSPHERIC_PRESSURE;
 use stewart_sim::rig::PlantFault;
-use stewart_sim::sensor::SensorFault;
+use stewart_sim::sensors::SensorFault;
 
-use super::bad;
+use super::checks::bad;
 use super::file::FaultSection;
 
 /// A fault at a time.

@@ -4,7 +4,12 @@
 use anyhow::{Result, anyhow, bail};
 use stewart_control::trajectory::Trajectory;
 
-use super::{ControllerKind, Scenario, check_envelope};
+use std::path::Path;
+
+use super::checks::bad;
+use super::file::SweepSection;
+use super::trajectory::check_envelope;
+use super::{ControllerKind, Scenario};
 
 /// The figures a sweep may vary, with their units.
 pub const VARIABLES: [(&str, &str); 7] = [
@@ -25,6 +30,42 @@ pub const VARIABLES: [(&str, &str); 7] = [
         "adaptive backstepping: stiffness adaptation rate Γ_k [N/m³]",
     ),
 ];
+
+/// A sweep declared in the scenario file (`[sweep]`).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SweepSpec {
+    /// `NAME=FROM..TO:COUNT` per varied figure, checked.
+    pub vary: Vec<String>,
+    /// Monte Carlo samples instead of the grid.
+    pub monte_carlo: Option<usize>,
+    /// Seed of the draw.
+    pub seed: u64,
+}
+
+/// `[sweep]` checked: every range parses and names a known figure.
+pub(super) fn parse_section(p: &Path, sweep: Option<&SweepSection>) -> Result<SweepSpec> {
+    let Some(w) = sweep else {
+        return Ok(SweepSpec::default());
+    };
+    for (i, v) in w.vary.iter().enumerate() {
+        parse_range(v).map_err(|e| {
+            bad(
+                p,
+                &format!("sweep.vary[{i}]"),
+                format!("{v:?}"),
+                &e.to_string(),
+            )
+        })?;
+    }
+    if w.monte_carlo == Some(0) {
+        return Err(bad(p, "sweep.monte_carlo", 0, "must be at least 1"));
+    }
+    Ok(SweepSpec {
+        vary: w.vary.clone(),
+        monte_carlo: w.monte_carlo,
+        seed: w.seed.unwrap_or(0),
+    })
+}
 
 /// One varied figure: `count` values from `from` to `to`.
 pub struct Range {
@@ -88,14 +129,13 @@ impl Scenario {
                 if !(0.0..=2000.0).contains(&value) {
                     bail!("{p}: --vary payload_kg = {value}: must be within 0…2000 kg");
                 }
-                let base = self.rated_geometry.payload;
-                let scale = if base.mass > 0.0 {
-                    value / base.mass
-                } else {
-                    0.0
-                };
-                s.geometry.payload.mass = value;
-                s.geometry.payload.inertia_at_com = base.inertia_at_com * scale;
+                // The rated payload scaled, the file's centre of mass kept.
+                let scaled = self
+                    .rated_geometry
+                    .payload_scaled_to(value)
+                    .map_err(|e| anyhow!("{p}: --vary payload_kg = {value}: {e}"))?;
+                s.geometry.payload.mass = scaled.mass;
+                s.geometry.payload.inertia_at_com = scaled.inertia_at_com;
             }
             "f" | "radius_mm" => match &mut s.trajectory {
                 Trajectory::Table2Circle {

@@ -3,7 +3,10 @@
 
 use nalgebra::{Matrix2, Vector2, Vector6};
 
+use super::Actuators;
+use super::hydraulic::{HydraulicFault, HydraulicTruth};
 use crate::error::SimError;
+use crate::mechanics::{LegDrive, LegMotion};
 
 /// Per-leg parameters of eq. (1b). Defaults are the reference rig's, derived
 /// in `models/README.md` from the hydraulic leg at mid-stroke.
@@ -142,6 +145,50 @@ fn discretise(p: &PaperActuatorParameters, h: f64) -> StepMap {
         * (phi - Matrix2::identity())
         * Vector2::new(0.0, 1.0);
     (phi, gamma)
+}
+
+impl Actuators for PaperActuator {
+    fn drive(&self, _legs: &LegMotion) -> LegDrive {
+        // The anchor `qm` held over the step: extrapolating it with `q̇m`
+        // rings the actuator mode (√(K/Jm) ≈ 1400 rad/s, ωh = 1.4), which
+        // the step cannot resolve; the exact actuator step then catches up.
+        LegDrive::spring(
+            Vector6::zeros(),
+            Vector6::from_fn(|i, _| self.parameters()[i].stiffness),
+            *self.position(),
+        )
+    }
+
+    fn advance(
+        &mut self,
+        input: &Vector6<f64>,
+        _before: &LegMotion,
+        after: &LegMotion,
+        dt: f64,
+    ) -> Result<(), SimError> {
+        self.step(input, &after.length, dt);
+        Ok(())
+    }
+
+    fn leg_forces(&self, legs: &LegMotion) -> Vector6<f64> {
+        PaperActuator::leg_forces(self, &legs.length)
+    }
+
+    fn leg_stiffness(&self, _legs: &LegMotion) -> Vector6<f64> {
+        Vector6::from_fn(|i, _| self.parameters()[i].stiffness)
+    }
+
+    fn actuator_state(&self, _legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>) {
+        (*self.position(), *self.velocity())
+    }
+
+    fn hydraulics(&self, _legs: &LegMotion) -> Option<HydraulicTruth> {
+        None
+    }
+
+    fn inject(&mut self, _fault: &HydraulicFault) -> bool {
+        false
+    }
 }
 
 #[cfg(test)]

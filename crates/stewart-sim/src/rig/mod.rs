@@ -1,18 +1,27 @@
 //! A simulated plant behind the [`Rig`] trait: the servo amplifier turns
 //! the D/A's volts into the actuator input (force for the paper model,
 //! valve current for the hydraulic legs), `wait` advances the physics one
-//! period.
+//! period. What only a simulation has, the plant's truth, goes to
+//! [`TruthObserver`]s after every period; [`SimRigBuilder`] assembles a
+//! supervised rig from its parts.
+
+mod builder;
+mod truth;
+
+pub use builder::{ActuatorChoice, MechanicsChoice, SimRigBuilder, SimulatedRig};
+pub use truth::{TruthLog, TruthObserver};
 
 use nalgebra::Vector6;
 use stewart_model::geometry::Geometry;
 use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity};
 use stewart_rig::sample::{SensorSample, ValveCommand};
 
+use crate::actuator::Actuators;
 use crate::actuator::PaperActuator;
-use crate::hydraulics::HydraulicFault;
+use crate::actuator::hydraulic::HydraulicFault;
 use crate::mechanics::Mechanics;
-use crate::plant::{Actuators, Plant, PlantTruth};
-use crate::sensor::SensorFault;
+use crate::plant::{Plant, PlantTruth};
+use crate::sensors::SensorFault;
 
 /// A fault a scenario injects at a time.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,9 +31,6 @@ pub enum PlantFault {
     /// In the hydraulics (hydraulic plants only).
     Hydraulic(HydraulicFault),
 }
-
-/// Called with the truth after every period.
-type TruthHook = Box<dyn FnMut(&PlantTruth)>;
 
 /// Full scale of the D/A [V].
 pub const MAX_VOLTS: f64 = 10.0;
@@ -41,8 +47,12 @@ pub struct SimRig<M: Mechanics, A: Actuators = PaperActuator> {
     length_max: [f64; 6],
     extremes: Option<(Vector6<f64>, Vector6<f64>)>,
     scheduled: Vec<(f64, PlantFault)>,
-    truth_log: Option<Vec<PlantTruth>>,
-    truth_hook: Option<TruthHook>,
+    observers: Vec<Box<dyn TruthObserver>>,
+    /// The actuator input that holds the settled start [N or A].
+    hold_input: Vector6<f64>,
+    /// The truth `wait` computed, for the next `read` (nothing moves in
+    /// between); cleared wherever the plant may change.
+    truth_after_wait: Option<PlantTruth>,
 }
 
 impl<M: Mechanics, A: Actuators> SimRig<M, A> {
@@ -57,8 +67,9 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
             length_max: geometry.lengths_max(),
             extremes: None,
             scheduled: Vec::new(),
-            truth_log: None,
-            truth_hook: None,
+            observers: Vec::new(),
+            hold_input: Vector6::zeros(),
+            truth_after_wait: None,
         }
     }
 
@@ -93,20 +104,19 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
         Ok(())
     }
 
-    /// Keeps the truth of every period from now on, for metrics.
-    pub fn record_truth(&mut self) {
-        self.truth_log.get_or_insert_with(Vec::new);
+    /// Hands the truth of every later period to `observer` (metrics,
+    /// recorders, tests), with the lifecycle state the period ran in:
+    /// `Active` while the controller drives, `Parking` after.
+    pub fn observe_truth(&mut self, observer: Box<dyn TruthObserver>) {
+        self.observers.push(observer);
     }
 
-    /// Calls `hook` with the truth after every period (a recorder streaming
-    /// the run).
-    pub fn on_truth(&mut self, hook: impl FnMut(&PlantTruth) + 'static) {
-        self.truth_hook = Some(Box::new(hook));
-    }
-
-    /// The truth of every period since [`SimRig::record_truth`].
-    pub fn truth_log(&self) -> &[PlantTruth] {
-        self.truth_log.as_deref().unwrap_or(&[])
+    /// The command [V] that holds the settled start; zero when the rig was
+    /// not made by [`SimRigBuilder`].
+    pub fn hold_command(&self) -> ValveCommand {
+        ValveCommand {
+            volts: self.hold_input / self.input_per_volt,
+        }
     }
 
     /// Injects a sensor fault (scenario faults, tests).
@@ -122,6 +132,7 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
 
     /// The plant, to change oil temperature or inject actuator faults.
     pub fn plant_mut(&mut self) -> &mut Plant<M, A> {
+        self.truth_after_wait = None;
         &mut self.plant
     }
 
@@ -169,7 +180,10 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
             "read",
             &[Lifecycle::Inactive, Lifecycle::Active, Lifecycle::Parking],
         )?;
-        let truth = self.plant.truth();
+        let truth = self
+            .truth_after_wait
+            .take()
+            .unwrap_or_else(|| self.plant.truth());
         let s = self.plant.sample_of(&truth);
         let pressures = self.plant.pressures_of(&truth);
         Ok(SensorSample {
@@ -203,6 +217,7 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
         let truth = self.plant.truth();
         let q = truth.legs.length;
         let plant = &mut self.plant;
+        let pending = self.scheduled.len();
         self.scheduled.retain(|(at, fault)| {
             if truth.time + 1e-12 >= *at {
                 match fault {
@@ -216,16 +231,15 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
                 true
             }
         });
-        if let Some(log) = &mut self.truth_log {
-            log.push(truth);
-        }
-        if let Some(hook) = &mut self.truth_hook {
-            hook(&truth);
+        for observer in &mut self.observers {
+            observer.on_truth(&truth, self.state);
         }
         self.extremes = Some(match self.extremes {
             None => (q, q),
             Some((lo, hi)) => (lo.inf(&q), hi.sup(&q)),
         });
+        // A fault injected now changes the plant after this truth was taken.
+        self.truth_after_wait = (self.scheduled.len() == pending).then_some(truth);
         Ok(())
     }
 

@@ -5,9 +5,9 @@ use nalgebra::Vector6;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::hydraulics::HydraulicTruth;
-use crate::hydraulics::oil::ATMOSPHERIC_PRESSURE;
-use crate::sensor::{FULL_SCALE_VOLTS, counts_to_volts, volts_to_counts};
+use crate::actuator::hydraulic::HydraulicTruth;
+use crate::actuator::hydraulic::oil::ATMOSPHERIC_PRESSURE;
+use crate::sensors::{FULL_SCALE_VOLTS, counts_to_volts, volts_to_counts};
 
 /// Gauge pressure at 10 V [Pa].
 pub const PRESSURE_FULL_SCALE: f64 = 16e6;

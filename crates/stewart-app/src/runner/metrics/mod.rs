@@ -1,4 +1,6 @@
-//! `metrics.json` (schema version 1) and `timeseries.csv` of a run.
+//! `metrics.json` (schema version 1) of a run, assembled from the loop's
+//! tracking figures ([`tracking`]) and, on a simulated rig, the truth's
+//! ([`truth`]); `timeseries.csv` is streamed by [`timeseries`].
 //!
 //! Schema 1, every field always present:
 //!
@@ -11,7 +13,8 @@
 //! | `duration_s`, `simulated_s` | asked and simulated time, before parking |
 //! | `wall_time_s`, `real_time_factor` | cost of the run |
 //! | `window_start_s` | start of the window the error figures cover |
-//! | `legs[i]` | `leg`, `rms_error_mm`, `max_error_mm`, `final_error_mm`: true leg length against the reference |
+//! | `legs[i]` | `leg`, `rms_error_mm`, `max_error_mm`, `final_error_mm`: true leg length against the reference (on a rig without truth, the measured one) |
+//! | `measured` | `legs[i]` as above from the measured leg lengths, which a real rig reports too; `worst_rms_error_mm` |
 //! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
 //! | `saturation_time_s` | time with any valve command saturated |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
@@ -20,58 +23,22 @@
 //! | `criteria` | per criterion: `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `no_supervisor_fault` `supervisor_fault_expected` or `min_pump_saturated_s`), `limit`, `value`, `pass` |
 //! | `pass` | every criterion passed |
 
-use std::io::Write;
+mod stats;
+pub mod timeseries;
+pub mod tracking;
+pub mod truth;
+
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use nalgebra::Vector6;
 use serde_json::json;
 use stewart_rig::step_loop::{RunOutcome, RunReport};
-use stewart_sim::plant::PlantTruth;
 
 use crate::scenario::Scenario;
-
-/// Piston area assumed for the flow demand [m²] (63 mm bore, models/README.md).
-const PISTON_AREA: f64 = std::f64::consts::PI * 0.0315 * 0.0315;
-
-/// What the hydraulics did over a run.
-struct HydraulicFigures {
-    /// Time at the pump's full flow [s].
-    pump_saturated: f64,
-    /// Largest pump flow [m³/s].
-    peak_pump_flow: f64,
-    /// Lowest supply pressure, gauge [Pa].
-    min_supply_gauge: f64,
-    /// Highest chamber pressure, gauge [Pa].
-    peak_chamber_gauge: f64,
-}
-
-fn hydraulic_figures(truth: &[PlantTruth], period: f64) -> Option<HydraulicFigures> {
-    let atm = stewart_sim::hydraulics::oil::ATMOSPHERIC_PRESSURE;
-    let mut f = HydraulicFigures {
-        pump_saturated: 0.0,
-        peak_pump_flow: 0.0,
-        min_supply_gauge: f64::INFINITY,
-        peak_chamber_gauge: f64::NEG_INFINITY,
-    };
-    truth.first()?.hydraulics?;
-    let mut peak = 0.0f64;
-    for h in truth.iter().filter_map(|t| t.hydraulics) {
-        peak = peak.max(h.pump_flow);
-        f.min_supply_gauge = f.min_supply_gauge.min(h.supply_pressure - atm);
-        f.peak_chamber_gauge = f
-            .peak_chamber_gauge
-            .max(h.pressure_a.max().max(h.pressure_b.max()) - atm);
-    }
-    f.peak_pump_flow = peak;
-    f.pump_saturated = truth
-        .iter()
-        .filter_map(|t| t.hydraulics)
-        .filter(|h| h.pump_flow >= 0.999 * h.pump_flow_limit)
-        .count() as f64
-        * period;
-    Some(f)
-}
+use stats::Stats;
+pub use timeseries::TimeSeries;
+pub use tracking::TrackingMetrics;
+pub use truth::TruthMetrics;
 
 /// The figures of one run.
 #[derive(Debug, Clone)]
@@ -82,86 +49,57 @@ pub struct Metrics {
     pub pass: bool,
 }
 
-fn stats(values: &[f64]) -> (f64, f64, f64) {
-    if values.is_empty() {
-        return (0.0, 0.0, 0.0);
-    }
-    let rms = (values.iter().map(|v| v * v).sum::<f64>() / values.len() as f64).sqrt();
-    let max = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    (rms, max, values[values.len() - 1].abs())
+/// What the loop reported beside the observers' figures.
+#[derive(Debug, Clone)]
+pub struct LoopFigures<'a> {
+    /// The step loop's report.
+    pub report: &'a RunReport,
+    /// Periods with a command saturated by the supervisor.
+    pub saturated_periods: usize,
+    /// Wall-clock time of the run [s].
+    pub wall_time: f64,
+}
+
+fn legs_json(legs: &[Stats; 6]) -> Vec<serde_json::Value> {
+    (0..6)
+        .map(|i| {
+            let (rms, max, fin) = legs[i].summary();
+            json!({"leg": i + 1, "rms_error_mm": rms * 1e3, "max_error_mm": max * 1e3, "final_error_mm": fin * 1e3})
+        })
+        .collect()
+}
+
+fn worst(stats: &[Stats], pick: impl Fn(&Stats) -> f64) -> f64 {
+    stats.iter().map(pick).fold(0.0, f64::max)
 }
 
 impl Metrics {
-    /// The figures of `report` and the truth log of the run.
-    pub fn compute(
+    /// The figures of a run of `scenario`: the loop's, the measured
+    /// tracking, and the truth where the rig is simulated. Criteria on the
+    /// legs use the truth when there is one, the measured lengths otherwise.
+    pub fn assemble(
         scenario: &Scenario,
-        report: &RunReport,
-        truth: &[PlantTruth],
-        saturated_periods: usize,
-        wall_time: f64,
+        run: &LoopFigures,
+        tracking: &TrackingMetrics,
+        truth: Option<&TruthMetrics>,
     ) -> Self {
-        let g = &scenario.geometry;
-        let controlled = &truth[..report.periods.min(truth.len())];
-        let window: Vec<&PlantTruth> = controlled
-            .iter()
-            .filter(|t| t.time >= scenario.criteria.window_start)
-            .collect();
-        let mut leg_errors: Vec<Vec<f64>> =
-            (0..6).map(|_| Vec::with_capacity(window.len())).collect();
-        let mut dof_errors: Vec<Vec<f64>> =
-            (0..6).map(|_| Vec::with_capacity(window.len())).collect();
-        for t in &window {
-            let r = scenario.trajectory.reference(g, t.time);
-            let desired = scenario.trajectory.pose(g, t.time);
-            for (i, errors) in leg_errors.iter_mut().enumerate() {
-                errors.push(r.leg[0][i] - t.legs.length[i]);
-            }
-            let e = crate::units::pose_to_mm_deg(&desired, &t.pose);
-            for (errors, value) in dof_errors.iter_mut().zip(e) {
-                errors.push(value);
-            }
-        }
-        let legs: Vec<_> = (0..6)
-            .map(|i| {
-                let (rms, max, fin) = stats(&leg_errors[i]);
-                json!({"leg": i + 1, "rms_error_mm": rms * 1e3, "max_error_mm": max * 1e3, "final_error_mm": fin * 1e3})
-            })
-            .collect();
+        let report = run.report;
+        let leg_stats = truth.map_or(&tracking.legs, |t| &t.legs);
+        let dof_stats = truth.map(|t| t.dof);
         let mut dof = serde_json::Map::new();
         for (i, name) in ["surge", "sway", "heave", "roll", "pitch", "yaw"]
             .iter()
             .enumerate()
         {
-            let (rms, max, fin) = stats(&dof_errors[i]);
+            let (rms, max, fin) = dof_stats.map_or((0.0, 0.0, 0.0), |d| d[i].summary());
             dof.insert(
                 (*name).into(),
                 json!({"rms": rms, "max": max, "final": fin}),
             );
         }
-        let worst_rms = (0..6).map(|i| stats(&leg_errors[i]).0).fold(0.0, f64::max);
-        let worst_max = (0..6).map(|i| stats(&leg_errors[i]).1).fold(0.0, f64::max);
-        let flow = controlled
-            .iter()
-            .map(|t| t.legs.rate.abs().sum() * PISTON_AREA)
-            .fold(0.0, f64::max)
-            * 60_000.0;
+        let worst_rms = worst(leg_stats, |s| s.summary().0);
+        let worst_max = worst(leg_stats, |s| s.summary().1);
         let faulted = matches!(report.outcome, RunOutcome::Faulted(_));
-        // Settling: from the step's end, the last time any leg is outside the band.
-        let settling = scenario.criteria.settling.map(|(limit, band)| {
-            let end = match scenario.trajectory {
-                stewart_control::trajectory::Trajectory::Step { start, rise, .. } => start + rise,
-                _ => 0.0,
-            };
-            let last_out = controlled
-                .iter()
-                .filter(|t| t.time >= end)
-                .filter(|t| {
-                    (scenario.trajectory.reference(g, t.time).leg[0] - t.legs.length).amax() > band
-                })
-                .map(|t| t.time)
-                .fold(end, f64::max);
-            (limit, last_out - end)
-        });
         let c = &scenario.criteria;
         let mut criteria = Vec::new();
         if let Some(limit) = c.rms_leg_error {
@@ -180,9 +118,8 @@ impl Metrics {
                 worst_max <= limit,
             ));
         }
-        let worst_dof = |axes: std::ops::Range<usize>| {
-            axes.map(|i| stats(&dof_errors[i]).0).fold(0.0, f64::max)
-        };
+        let worst_dof =
+            |axes: std::ops::Range<usize>| dof_stats.map_or(0.0, |d| worst(&d[axes], Stats::rms));
         if let Some(limit) = c.rms_translation_error {
             let value = worst_dof(0..3) * 1e-3;
             criteria.push((
@@ -201,7 +138,10 @@ impl Metrics {
                 value <= limit,
             ));
         }
-        if let Some((limit, time)) = settling {
+        if let Some((limit, _)) = c.settling {
+            let time = truth
+                .and_then(TruthMetrics::settling_time)
+                .unwrap_or(f64::INFINITY);
             criteria.push(("settling_time_s", limit, time, time <= limit));
         }
         if c.expect_supervisor_fault {
@@ -219,7 +159,7 @@ impl Metrics {
                 report.events.is_empty(),
             ));
         }
-        let hydraulics = hydraulic_figures(controlled, scenario.period);
+        let hydraulics = truth.and_then(TruthMetrics::hydraulics);
         if let Some(limit) = c.min_pump_saturated {
             let value = hydraulics.as_ref().map_or(0.0, |h| h.pump_saturated);
             criteria.push(("min_pump_saturated_s", limit, value, value >= limit));
@@ -231,6 +171,7 @@ impl Metrics {
             RunOutcome::Interrupted => "interrupted",
         };
         let simulated = report.periods as f64 * scenario.period;
+        let wall_time = run.wall_time;
         let json = json!({
             "schema_version": 1,
             "scenario": scenario.name,
@@ -242,10 +183,14 @@ impl Metrics {
             "wall_time_s": wall_time,
             "real_time_factor": if wall_time > 0.0 { simulated / wall_time } else { 0.0 },
             "window_start_s": c.window_start,
-            "legs": legs,
+            "legs": legs_json(leg_stats),
+            "measured": {
+                "legs": legs_json(&tracking.legs),
+                "worst_rms_error_mm": worst(&tracking.legs, Stats::rms) * 1e3,
+            },
             "dof": dof,
-            "saturation_time_s": saturated_periods as f64 * scenario.period,
-            "peak_flow_demand_l_min": flow,
+            "saturation_time_s": run.saturated_periods as f64 * scenario.period,
+            "peak_flow_demand_l_min": truth.map_or(0.0, |t| t.peak_flow_demand * 60_000.0),
             "hydraulics": hydraulics.map(|h| json!({
                 "pump_saturated_s": h.pump_saturated,
                 "peak_pump_flow_l_min": h.peak_pump_flow * 60_000.0,
@@ -259,38 +204,13 @@ impl Metrics {
         Self { json, pass }
     }
 
-    /// Writes `metrics.json` and `timeseries.csv` (every 10th period) into `out`.
+    /// Writes `metrics.json` into `out`.
     ///
     /// # Errors
-    /// When a file cannot be written.
-    pub fn write(&self, out: &Path, scenario: &Scenario, truth: &[PlantTruth]) -> Result<()> {
+    /// When the file cannot be written.
+    pub fn write(&self, out: &Path) -> Result<()> {
         let path = out.join("metrics.json");
         std::fs::write(&path, serde_json::to_string_pretty(&self.json)? + "\n")
-            .with_context(|| format!("writing {}", path.display()))?;
-        let path = out.join("timeseries.csv");
-        let file =
-            std::fs::File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-        let mut w = std::io::BufWriter::new(file);
-        write!(w, "time_s")?;
-        for i in 1..=6 {
-            write!(w, ",leg{i}_desired_m,leg{i}_length_m,leg{i}_force_n")?;
-        }
-        writeln!(w, ",x_m,y_m,z_m")?;
-        for t in truth.iter().step_by(10) {
-            let r = scenario.trajectory.reference(&scenario.geometry, t.time);
-            write!(w, "{:.4}", t.time)?;
-            let q: Vector6<f64> = t.legs.length;
-            for i in 0..6 {
-                write!(w, ",{:.9},{:.9},{:.3}", r.leg[0][i], q[i], t.leg_forces[i])?;
-            }
-            writeln!(
-                w,
-                ",{:.9},{:.9},{:.9}",
-                t.pose.position.x, t.pose.position.y, t.pose.position.z
-            )?;
-        }
-        w.flush()
-            .with_context(|| format!("writing {}", path.display()))?;
-        Ok(())
+            .with_context(|| format!("writing {}", path.display()))
     }
 }

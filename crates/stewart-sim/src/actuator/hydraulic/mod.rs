@@ -20,3 +20,54 @@ pub mod valve;
 pub use circuit::{HydraulicActuators, HydraulicTruth, OilInventory};
 pub use fault::HydraulicFault;
 pub use parameters::{HydraulicParameters, HydraulicsFileError};
+
+use nalgebra::Vector6;
+
+use super::Actuators;
+use crate::error::SimError;
+use crate::mechanics::{LegDrive, LegMotion};
+
+impl Actuators for HydraulicActuators {
+    fn drive(&self, legs: &LegMotion) -> LegDrive {
+        HydraulicActuators::drive(self, legs)
+    }
+
+    fn advance(
+        &mut self,
+        input: &Vector6<f64>,
+        before: &LegMotion,
+        after: &LegMotion,
+        dt: f64,
+    ) -> Result<(), SimError> {
+        HydraulicActuators::advance(self, input, before, after, dt)
+    }
+
+    fn leg_forces(&self, _legs: &LegMotion) -> Vector6<f64> {
+        HydraulicActuators::leg_forces(self)
+    }
+
+    fn leg_stiffness(&self, legs: &LegMotion) -> Vector6<f64> {
+        Vector6::from_fn(|i, _| self.stiffness(i, legs.length[i]))
+    }
+
+    fn actuator_state(&self, legs: &LegMotion) -> (Vector6<f64>, Vector6<f64>) {
+        let rate = self.force_rate();
+        let mut position = legs.length;
+        let mut velocity = legs.rate;
+        for i in 0..6 {
+            let k = self.stiffness(i, legs.length[i]);
+            position[i] += self.oil_force(i) / k;
+            velocity[i] += rate[i] / k;
+        }
+        (position, velocity)
+    }
+
+    fn hydraulics(&self, legs: &LegMotion) -> Option<HydraulicTruth> {
+        Some(self.truth(legs))
+    }
+
+    fn inject(&mut self, fault: &HydraulicFault) -> bool {
+        HydraulicActuators::inject(self, fault);
+        true
+    }
+}

@@ -165,7 +165,7 @@ impl HydraulicParameters {
     /// The reference rig's parameters (`models/hydraulics.toml`, built in).
     pub fn reference() -> Self {
         Self::parse(
-            include_str!("../../../../models/hydraulics.toml"),
+            include_str!("../../../../../models/hydraulics.toml"),
             "models/hydraulics.toml",
         )
         .expect("the shipped model file is valid")
@@ -417,7 +417,7 @@ mod tests {
 
     #[test]
     fn bad_values_and_unknown_keys_are_named() {
-        let text = include_str!("../../../../models/hydraulics.toml");
+        let text = include_str!("../../../../../models/hydraulics.toml");
         let e = HydraulicParameters::parse(
             &text.replace("temperature_c = 40", "temperature_c = 80"),
             "h.toml",

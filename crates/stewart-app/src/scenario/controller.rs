@@ -1,0 +1,145 @@
+//! `[controller]`: which controller runs, its gains and what it assumes of
+//! the rig.
+
+use std::path::Path;
+
+use anyhow::Result;
+use stewart_control::adaptive::AdaptiveGains;
+use stewart_control::pid::PidGains;
+
+use super::checks::{bad, non_negative, positive};
+use super::file::ControllerSection;
+use super::plant::ActuatorKind;
+
+/// Which controller runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// Per-leg PID with gravity feedforward.
+    Pid,
+    /// Computed torque with nominal parameters.
+    ComputedTorque,
+    /// The paper's adaptive backstepping controller.
+    AdaptiveBackstepping,
+}
+
+/// `[controller]` checked.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct ControllerSettings {
+    pub kind: ControllerKind,
+    pub pid_gains: PidGains,
+    pub adaptive_gains: AdaptiveGains,
+    pub newtons_per_volt: f64,
+    pub stiffness_estimate_factor: f64,
+}
+
+/// `[controller]` checked against the plant's actuators.
+pub(super) fn parse(
+    p: &Path,
+    c: &ControllerSection,
+    actuator: &ActuatorKind,
+) -> Result<ControllerSettings> {
+    let kind = match c.kind.as_str() {
+        "pid" => ControllerKind::Pid,
+        "computed-torque" => ControllerKind::ComputedTorque,
+        "adaptive-backstepping" => ControllerKind::AdaptiveBackstepping,
+        other => {
+            return Err(bad(
+                p,
+                "controller.kind",
+                format!("{other:?}"),
+                "expected \"pid\", \"computed-torque\" or \"adaptive-backstepping\"",
+            ));
+        }
+    };
+    if kind == ControllerKind::AdaptiveBackstepping && actuator.is_hydraulic() {
+        return Err(bad(
+            p,
+            "controller.kind",
+            "\"adaptive-backstepping\"",
+            "needs plant.actuator = \"paper\": its (1b) estimates and bounds do not fit a \
+             hydraulic leg's Jm and Bm (docs/hydraulics.md)",
+        ));
+    }
+    let defaults = PidGains::default();
+    let pid_gains = PidGains {
+        proportional: positive(
+            p,
+            "controller.pid_proportional_n_per_m",
+            c.pid_proportional_n_per_m.unwrap_or(defaults.proportional),
+        )?,
+        integral: non_negative(
+            p,
+            "controller.pid_integral_n_per_m_s",
+            c.pid_integral_n_per_m_s.unwrap_or(defaults.integral),
+        )?,
+        derivative: non_negative(
+            p,
+            "controller.pid_derivative_n_s_per_m",
+            c.pid_derivative_n_s_per_m.unwrap_or(defaults.derivative),
+        )?,
+        integral_limit: defaults.integral_limit,
+    };
+    if kind != ControllerKind::AdaptiveBackstepping {
+        for (field, value) in [
+            ("adaptive_rigid_body_rate", c.adaptive_rigid_body_rate),
+            (
+                "adaptive_stiffness_rate_n_per_m3",
+                c.adaptive_stiffness_rate_n_per_m3,
+            ),
+            ("adaptive_damping_rate_per_s", c.adaptive_damping_rate_per_s),
+        ] {
+            if let Some(v) = value {
+                return Err(bad(
+                    p,
+                    &format!("controller.{field}"),
+                    v,
+                    "applies to kind = \"adaptive-backstepping\" only",
+                ));
+            }
+        }
+    }
+    let adaptive_defaults = AdaptiveGains::default();
+    let adaptive_gains = AdaptiveGains {
+        gamma_r: non_negative(
+            p,
+            "controller.adaptive_rigid_body_rate",
+            c.adaptive_rigid_body_rate
+                .unwrap_or(adaptive_defaults.gamma_r),
+        )?,
+        gamma_k: non_negative(
+            p,
+            "controller.adaptive_stiffness_rate_n_per_m3",
+            c.adaptive_stiffness_rate_n_per_m3
+                .unwrap_or(adaptive_defaults.gamma_k),
+        )?,
+        damping_rate: positive(
+            p,
+            "controller.adaptive_damping_rate_per_s",
+            c.adaptive_damping_rate_per_s
+                .unwrap_or(adaptive_defaults.damping_rate),
+        )?,
+        ..adaptive_defaults
+    };
+    let newtons_per_volt = positive(
+        p,
+        "controller.newtons_per_volt",
+        c.newtons_per_volt.unwrap_or(1000.0),
+    )?;
+    let stiffness_estimate_factor = c.stiffness_estimate_factor.unwrap_or(1.0);
+    if !(stiffness_estimate_factor.is_finite() && (0.4..=2.0).contains(&stiffness_estimate_factor))
+    {
+        return Err(bad(
+            p,
+            "controller.stiffness_estimate_factor",
+            stiffness_estimate_factor,
+            "must be within 0.4…2 (above the estimates' lower bound)",
+        ));
+    }
+    Ok(ControllerSettings {
+        kind,
+        pid_gains,
+        adaptive_gains,
+        newtons_per_volt,
+        stiffness_estimate_factor,
+    })
+}

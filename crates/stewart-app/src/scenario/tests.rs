@@ -1,0 +1,152 @@
+//! The scenario rules, each case a file one edit away from a valid one;
+//! the message must name the file, the field and the value. The CLI's own
+//! tests keep only what needs the binary (exit codes, nothing written).
+
+use std::path::Path;
+
+use super::Scenario;
+
+/// A 3 s heave sine on the analytic plant with PID, valid as it is.
+const SHORT_SINE: &str = r#"
+[scenario]
+name = "short"
+duration_s = 3.0
+[plant]
+mechanics = "analytic"
+[trajectory]
+kind = "axis-sine"
+axis = "heave"
+amplitude_mm = 20.0
+frequency_hz = 0.5
+blend_s = 1.0
+[controller]
+kind = "pid"
+[criteria]
+rms_leg_error_mm = 1.0
+"#;
+
+fn parse(name: &str, text: &str) -> anyhow::Result<Scenario> {
+    // A path beside the shipped scenarios, so relative files resolve there.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(format!("{name}.toml"));
+    Scenario::parse(&path, text)
+}
+
+#[test]
+fn the_base_case_is_valid_and_in_si() {
+    let s = parse("short", SHORT_SINE).unwrap();
+    assert_eq!(s.duration, 3.0);
+    assert_eq!(s.period, 1e-3);
+    assert_eq!(s.criteria.rms_leg_error, Some(1e-3));
+    assert!(s.payload_known);
+    assert!(s.faults.is_empty());
+}
+
+#[test]
+fn every_rule_names_file_field_and_value() {
+    let cases = [
+        (
+            "unknown-key",
+            SHORT_SINE.replace("[controller]\nkind", "[controller]\ngain = 3\nkind"),
+            "unknown field `gain`",
+        ),
+        (
+            "bad-value",
+            SHORT_SINE.replace("duration_s = 3.0", "duration_s = -3.0"),
+            "field `scenario.duration_s` = -3",
+        ),
+        (
+            "bad-kind",
+            SHORT_SINE.replace("mechanics = \"analytic\"", "mechanics = \"mujoco\""),
+            "field `plant.mechanics` = \"mujoco\"",
+        ),
+        (
+            "outside",
+            SHORT_SINE
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 150.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 0.1")
+                .replace("blend_s = 1.0", "blend_s = 3.0")
+                .replace("duration_s = 3.0", "duration_s = 6.0"),
+            "leaves the workspace",
+        ),
+        (
+            "too-fast",
+            SHORT_SINE
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 5.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 8.0"),
+            "beyond Table 1's ±1 g",
+        ),
+        (
+            "too-quick",
+            SHORT_SINE
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 100.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 0.6"),
+            "beyond the supervisor's 0.3 m/s",
+        ),
+        (
+            "bad-inertia",
+            SHORT_SINE.replace("[controller]", "[payload]\nmass_kg = 100.0\ninertia_kg_m2 = [1.0, 1.0, 5.0, 0.0, 0.0, 0.0]\n[controller]"),
+            "field `payload.inertia_kg_m2`",
+        ),
+        (
+            "missing",
+            SHORT_SINE.replace("[controller]\nkind = \"pid\"\n", "[controller]\n"),
+            "missing field `kind`",
+        ),
+        (
+            "cold-oil",
+            SHORT_SINE.replace(
+                "mechanics = \"analytic\"",
+                "mechanics = \"analytic\"\nactuator = \"hydraulic\"\noil_temperature_c = -5.0",
+            ),
+            "field `plant.oil_temperature_c` = -5",
+        ),
+        (
+            "adaptive-on-oil",
+            SHORT_SINE
+                .replace(
+                    "mechanics = \"analytic\"",
+                    "mechanics = \"analytic\"\nactuator = \"hydraulic\"",
+                )
+                .replace("kind = \"pid\"", "kind = \"adaptive-backstepping\""),
+            "needs plant.actuator = \"paper\"",
+        ),
+        (
+            "valve-on-paper",
+            SHORT_SINE.replace(
+                "[criteria]",
+                "[[faults]]\nat_s = 1.0\nkind = \"stuck-valve\"\nleg = 2\n[criteria]",
+            ),
+            "needs plant.actuator = \"hydraulic\"",
+        ),
+        (
+            "adaptive-rate-on-pid",
+            SHORT_SINE.replace("[controller]\nkind = \"pid\"", "[controller]\nkind = \"pid\"\nadaptive_rigid_body_rate = 0.1"),
+            "field `controller.adaptive_rigid_body_rate` = 0.1: applies to kind = \"adaptive-backstepping\" only",
+        ),
+        (
+            "negative-rate",
+            SHORT_SINE.replace(
+                "[controller]\nkind = \"pid\"",
+                "[controller]\nkind = \"adaptive-backstepping\"\nadaptive_stiffness_rate_n_per_m3 = -1.0",
+            ),
+            "field `controller.adaptive_stiffness_rate_n_per_m3` = -1",
+        ),
+        (
+            "missing-hydraulics",
+            SHORT_SINE.replace(
+                "mechanics = \"analytic\"",
+                "mechanics = \"analytic\"\nactuator = \"hydraulic\"\nhydraulics = \"nowhere.toml\"",
+            ),
+            "nowhere.toml",
+        ),
+    ];
+    for (name, text, expected) in cases {
+        let e = format!("{:#}", parse(name, &text).unwrap_err());
+        assert!(
+            e.contains(&format!("{name}.toml")) && e.contains(expected),
+            "{name}: {e}"
+        );
+    }
+}

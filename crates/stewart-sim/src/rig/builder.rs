@@ -1,0 +1,276 @@
+//! Assembling a simulated rig from its parts: mechanics, actuators, sensors,
+//! period, supervisor. Every runner, benchmark and test that needs a rig
+//! builds it here, so they all fly the same plant.
+
+use nalgebra::Vector6;
+use stewart_model::geometry::Geometry;
+use stewart_model::pose::Pose;
+use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo};
+use stewart_rig::sample::{SensorSample, ValveCommand};
+use stewart_rig::supervisor::{SafetyConfig, Supervisor};
+
+use super::{PlantFault, SimRig, TruthObserver};
+use crate::actuator::hydraulic::{HydraulicActuators, HydraulicParameters};
+use crate::actuator::{PaperActuator, PaperActuatorParameters};
+use crate::analytic::{AnalyticMechanics, AnalyticSettings};
+use crate::error::SimError;
+use crate::plant::{Plant, PlantTruth};
+use crate::rapier::{RapierMechanics, RapierSettings};
+use crate::sensors::{SensorFault, SensorSettings};
+
+/// Which mechanics simulates the platform.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MechanicsChoice {
+    /// The Rapier multibody with its settings.
+    Rapier(RapierSettings),
+    /// The analytic leg-space model with its settings.
+    Analytic(AnalyticSettings),
+}
+
+/// Which actuators drive the legs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ActuatorChoice {
+    /// The paper's eq. (1b), per leg.
+    Paper([PaperActuatorParameters; 6]),
+    /// The servo-hydraulic legs.
+    Hydraulic(Box<HydraulicParameters>),
+}
+
+/// A supervised simulated rig in the making. Defaults: analytic mechanics,
+/// the paper's actuators with the reference parameters, the sensors of
+/// [`SensorSettings::for_stroke`] over the first leg's stroke, a 1 ms
+/// period, the start at the neutral pose, 1000 N/V on the paper actuators
+/// (the hydraulic legs take their amplifier gain from their parameters),
+/// [`SafetyConfig::default`].
+#[must_use]
+#[derive(Debug, Clone)]
+pub struct SimRigBuilder {
+    geometry: Geometry,
+    start: Pose,
+    mechanics: MechanicsChoice,
+    actuators: ActuatorChoice,
+    sensors: SensorSettings,
+    period: f64,
+    newtons_per_volt: f64,
+    safety: SafetyConfig,
+}
+
+impl SimRigBuilder {
+    /// A builder for the rig `geometry` (the plant's true payload in it).
+    pub fn new(geometry: &Geometry) -> Self {
+        let leg = &geometry.legs[0];
+        Self {
+            geometry: geometry.clone(),
+            start: geometry.neutral_pose,
+            mechanics: MechanicsChoice::Analytic(AnalyticSettings::default()),
+            actuators: ActuatorChoice::Paper([PaperActuatorParameters::default(); 6]),
+            sensors: SensorSettings::for_stroke(leg.length_min, leg.length_max),
+            period: 1e-3,
+            newtons_per_volt: 1000.0,
+            safety: SafetyConfig::default(),
+        }
+    }
+
+    /// The mechanics.
+    pub fn mechanics(mut self, mechanics: MechanicsChoice) -> Self {
+        self.mechanics = mechanics;
+        self
+    }
+
+    /// The actuators.
+    pub fn actuators(mut self, actuators: ActuatorChoice) -> Self {
+        self.actuators = actuators;
+        self
+    }
+
+    /// The sensor chain's settings.
+    pub fn sensors(mut self, sensors: SensorSettings) -> Self {
+        self.sensors = sensors;
+        self
+    }
+
+    /// Changes the sensor settings in place (seed, noise, ...).
+    pub fn with_sensors(mut self, change: impl FnOnce(&mut SensorSettings)) -> Self {
+        change(&mut self.sensors);
+        self
+    }
+
+    /// The control period [s].
+    pub fn period(mut self, period: f64) -> Self {
+        self.period = period;
+        self
+    }
+
+    /// The pose the plant starts (and is settled) at.
+    pub fn start_at(mut self, pose: Pose) -> Self {
+        self.start = pose;
+        self
+    }
+
+    /// The servo amplifier's gain on the paper actuators [N/V].
+    pub fn newtons_per_volt(mut self, gain: f64) -> Self {
+        self.newtons_per_volt = gain;
+        self
+    }
+
+    /// The supervisor's limits.
+    pub fn safety(mut self, safety: SafetyConfig) -> Self {
+        self.safety = safety;
+        self
+    }
+
+    /// The rig, settled at the start pose, without its supervisor.
+    ///
+    /// # Errors
+    /// [`SimError`] for bad parameters, a singular start pose or a load the
+    /// hydraulic supply cannot hold.
+    pub fn build_unsupervised(self) -> Result<SimulatedRig, SimError> {
+        let g = &self.geometry;
+        let (pose, sensors, period) = (&self.start, self.sensors, self.period);
+        Ok(match (self.mechanics, self.actuators) {
+            (MechanicsChoice::Rapier(s), ActuatorChoice::Paper(p)) => {
+                let plant =
+                    Plant::settled(RapierMechanics::at_pose(g, pose, s), g, p, sensors, period)?;
+                SimulatedRig::RapierPaper(Box::new(paper_rig(plant, g, self.newtons_per_volt)))
+            }
+            (MechanicsChoice::Analytic(s), ActuatorChoice::Paper(p)) => {
+                let mechanics = AnalyticMechanics::at_pose(g, pose, s);
+                let plant = Plant::settled(mechanics, g, p, sensors, period)?;
+                SimulatedRig::AnalyticPaper(Box::new(paper_rig(plant, g, self.newtons_per_volt)))
+            }
+            (MechanicsChoice::Rapier(s), ActuatorChoice::Hydraulic(h)) => {
+                let mechanics = RapierMechanics::at_pose(g, pose, s);
+                let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
+                SimulatedRig::RapierHydraulic(Box::new(hydraulic_rig(plant, g, &hold)))
+            }
+            (MechanicsChoice::Analytic(s), ActuatorChoice::Hydraulic(h)) => {
+                let mechanics = AnalyticMechanics::at_pose(g, pose, s);
+                let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
+                SimulatedRig::AnalyticHydraulic(Box::new(hydraulic_rig(plant, g, &hold)))
+            }
+        })
+    }
+
+    /// The rig behind its safety supervisor.
+    ///
+    /// # Errors
+    /// As [`SimRigBuilder::build_unsupervised`].
+    pub fn build(self) -> Result<Supervisor<SimulatedRig>, SimError> {
+        let safety = self.safety;
+        Ok(Supervisor::new(self.build_unsupervised()?, safety))
+    }
+}
+
+fn paper_rig<M: crate::mechanics::Mechanics>(
+    plant: Plant<M, PaperActuator>,
+    g: &Geometry,
+    newtons_per_volt: f64,
+) -> SimRig<M, PaperActuator> {
+    let hold = plant.truth().leg_forces;
+    let mut rig = SimRig::new(plant, g, newtons_per_volt);
+    rig.hold_input = hold;
+    rig
+}
+
+fn hydraulic_rig<M: crate::mechanics::Mechanics>(
+    plant: Plant<M, HydraulicActuators>,
+    g: &Geometry,
+    hold: &Vector6<f64>,
+) -> SimRig<M, HydraulicActuators> {
+    let gain = plant.actuators().parameters().valve.amplifier_gain;
+    let mut rig = SimRig::new(plant, g, gain);
+    rig.hold_input = *hold;
+    rig
+}
+
+/// A simulated rig of any mechanics and actuators, as the builder makes it
+/// (boxed: the analytic plants carry their model inline).
+pub enum SimulatedRig {
+    /// Rapier mechanics, paper actuators.
+    RapierPaper(Box<SimRig<RapierMechanics, PaperActuator>>),
+    /// Analytic mechanics, paper actuators.
+    AnalyticPaper(Box<SimRig<AnalyticMechanics, PaperActuator>>),
+    /// Rapier mechanics, hydraulic legs.
+    RapierHydraulic(Box<SimRig<RapierMechanics, HydraulicActuators>>),
+    /// Analytic mechanics, hydraulic legs.
+    AnalyticHydraulic(Box<SimRig<AnalyticMechanics, HydraulicActuators>>),
+}
+
+/// Calls the same method on whichever rig is inside.
+macro_rules! each {
+    ($self:expr, $rig:ident => $body:expr) => {
+        match $self {
+            SimulatedRig::RapierPaper($rig) => $body,
+            SimulatedRig::AnalyticPaper($rig) => $body,
+            SimulatedRig::RapierHydraulic($rig) => $body,
+            SimulatedRig::AnalyticHydraulic($rig) => $body,
+        }
+    };
+}
+
+impl SimulatedRig {
+    /// See [`SimRig::truth`].
+    pub fn truth(&self) -> PlantTruth {
+        each!(self, r => r.truth())
+    }
+
+    /// See [`SimRig::stroke_extremes`].
+    pub fn stroke_extremes(&self) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        each!(self, r => r.stroke_extremes())
+    }
+
+    /// See [`SimRig::schedule_fault`].
+    ///
+    /// # Errors
+    /// As [`SimRig::schedule_fault`].
+    pub fn schedule_fault(&mut self, at: f64, fault: PlantFault) -> Result<(), RigError> {
+        each!(self, r => r.schedule_fault(at, fault))
+    }
+
+    /// See [`SimRig::observe_truth`].
+    pub fn observe_truth(&mut self, observer: Box<dyn TruthObserver>) {
+        each!(self, r => r.observe_truth(observer))
+    }
+
+    /// See [`SimRig::inject_sensor_fault`].
+    pub fn inject_sensor_fault(&mut self, fault: SensorFault) {
+        each!(self, r => r.inject_sensor_fault(fault))
+    }
+
+    /// The command [V] that holds the settled start pose: the static leg
+    /// forces (paper actuators) or the holding valve currents (hydraulic
+    /// legs) over the amplifier gain.
+    pub fn hold_command(&self) -> ValveCommand {
+        each!(self, r => r.hold_command())
+    }
+}
+
+impl Rig for SimulatedRig {
+    fn info(&self) -> RigInfo {
+        each!(self, r => r.info())
+    }
+    fn state(&self) -> Lifecycle {
+        each!(self, r => r.state())
+    }
+    fn configure(&mut self) -> Result<(), RigError> {
+        each!(self, r => r.configure())
+    }
+    fn activate(&mut self) -> Result<(), RigError> {
+        each!(self, r => r.activate())
+    }
+    fn read(&mut self) -> Result<SensorSample, RigError> {
+        each!(self, r => r.read())
+    }
+    fn write(&mut self, command: &ValveCommand) -> Result<(), RigError> {
+        each!(self, r => r.write(command))
+    }
+    fn wait(&mut self) -> Result<(), RigError> {
+        each!(self, r => r.wait())
+    }
+    fn park(&mut self) -> Result<(), RigError> {
+        each!(self, r => r.park())
+    }
+    fn deactivate(&mut self) -> Result<(), RigError> {
+        each!(self, r => r.deactivate())
+    }
+}

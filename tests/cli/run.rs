@@ -1,0 +1,254 @@
+//! `run`: metrics, exit codes, what a bad scenario writes (nothing), the
+//! shipped scenarios. The scenario rules themselves are unit-tested in
+//! `stewart-app` (`scenario/tests.rs`).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::util::{SHORT_SINE, stderr, stewart, temp_dir, write_scenario};
+#[test]
+fn run_writes_versioned_metrics_and_passes() {
+    let dir = temp_dir("run_pass");
+    let scenario = write_scenario(&dir, "short", SHORT_SINE);
+    let out = dir.join("out");
+    let o = stewart(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        stderr(&o)
+    );
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(m["schema_version"], 1);
+    assert_eq!(m["complete"], true);
+    assert_eq!(m["legs"].as_array().unwrap().len(), 6);
+    for key in ["surge", "sway", "heave", "roll", "pitch", "yaw"] {
+        assert!(m["dof"][key]["rms"].is_number(), "{key}");
+    }
+    // Faster than real time is a release-build figure (`stewart bench`); a
+    // debug test binary on a busy machine only has to report one.
+    assert!(m["real_time_factor"].as_f64().unwrap() > 0.0);
+    assert_eq!(m["pass"], true);
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    assert!(csv.starts_with("time_s,leg1_desired_m"));
+    assert!(csv.lines().count() > 250, "{} rows", csv.lines().count());
+}
+
+#[test]
+fn run_exits_1_when_a_criterion_fails() {
+    let dir = temp_dir("run_fail");
+    let scenario = write_scenario(
+        &dir,
+        "strict",
+        &SHORT_SINE.replace("rms_leg_error_mm = 1.0", "rms_leg_error_mm = 0.000001"),
+    );
+    let o = stewart(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        dir.join("out").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("FAIL"));
+}
+
+#[test]
+fn bad_scenarios_exit_2_before_running_naming_file_field_and_value() {
+    let dir = temp_dir("run_bad");
+    // One case of each kind: TOML, a range, the workspace check. Every rule
+    // is tested in the library (stewart-app, scenario/tests.rs).
+    let cases = [
+        (
+            "unknown-key",
+            SHORT_SINE.replace("[controller]\nkind", "[controller]\ngain = 3\nkind"),
+            "unknown field `gain`",
+        ),
+        (
+            "bad-value",
+            SHORT_SINE.replace("duration_s = 3.0", "duration_s = -3.0"),
+            "field `scenario.duration_s` = -3",
+        ),
+        (
+            "outside",
+            SHORT_SINE
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 150.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 0.1")
+                .replace("blend_s = 1.0", "blend_s = 3.0")
+                .replace("duration_s = 3.0", "duration_s = 6.0"),
+            "leaves the workspace",
+        ),
+    ];
+    for (name, text, expected) in cases {
+        let scenario = write_scenario(&dir, name, &text);
+        let out = dir.join(name);
+        let o = stewart(&[
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", stderr(&o));
+        let e = stderr(&o);
+        assert!(
+            e.contains(&format!("{name}.toml")) && e.contains(expected),
+            "{name}: {e}"
+        );
+        assert!(
+            !out.exists(),
+            "{name}: nothing may run before validation passes"
+        );
+    }
+}
+
+#[test]
+fn pose_files_are_checked_naming_file_line_and_value() {
+    let dir = temp_dir("run_csv");
+    let scenario = |name: &str| {
+        write_scenario(
+            &dir,
+            name,
+            &SHORT_SINE
+                .replace("kind = \"axis-sine\"", "kind = \"csv\"")
+                .replace("axis = \"heave\"", &format!("file = \"{name}.csv\""))
+                .replace("amplitude_mm = 20.0\n", "")
+                .replace("frequency_hz = 0.5\n", "")
+                .replace("blend_s = 1.0\n", ""),
+        )
+    };
+    let header = "time_s,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n";
+    let rows = |f: &dyn Fn(usize) -> String| (0..=400).map(f).collect::<String>();
+    let good = rows(&|k| {
+        format!(
+            "{:.2},0,0,{:.4},0,0,0\n",
+            k as f64 * 0.01,
+            5.0 * (k as f64 * 0.01).sin()
+        )
+    });
+    let cases = [
+        ("fine", format!("{header}{good}"), None),
+        (
+            "header",
+            format!("time,x,y,z\n{good}"),
+            Some("header.csv:1: header"),
+        ),
+        (
+            "text",
+            format!("{header}0.00,0,0,0,0,0,0\n0.01,0,abc,0,0,0,0\n"),
+            Some("text.csv:3: y_mm = \"abc\""),
+        ),
+        (
+            "uneven",
+            format!("{header}0.00,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.03,0,0,0,0,0,0\n"),
+            Some("breaks the uniform step"),
+        ),
+        (
+            "short",
+            format!(
+                "{header}{}",
+                rows(&|k| format!("{:.2},0,0,0,0,0,0\n", k as f64 * 0.01))
+                    .lines()
+                    .take(101)
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            ),
+            Some("ends at 1 s"),
+        ),
+    ];
+    for (name, csv, expected) in cases {
+        std::fs::write(dir.join(format!("{name}.csv")), csv).unwrap();
+        let file = scenario(name);
+        let o = stewart(&[
+            "run",
+            file.to_str().unwrap(),
+            "--out",
+            dir.join(name).to_str().unwrap(),
+        ]);
+        match expected {
+            None => assert_eq!(o.status.code(), Some(0), "{name}: {}", stderr(&o)),
+            Some(text) => {
+                assert_eq!(o.status.code(), Some(2), "{name}");
+                let e = stderr(&o);
+                assert!(
+                    e.contains(&format!("{name}.toml"))
+                        && (e.contains("trajectory.file") || e.contains("scenario.duration_s")),
+                    "{name}: {e}"
+                );
+                assert!(e.contains(text), "{name}: {e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn interrupted_run_still_writes_its_metrics_marked_incomplete() {
+    let dir = temp_dir("run_interrupt");
+    let scenario = write_scenario(
+        &dir,
+        "long",
+        &SHORT_SINE.replace("duration_s = 3.0", "duration_s = 120.0"),
+    );
+    let out = dir.join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_stewart"))
+        .args([
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    assert!(
+        status.code().is_some(),
+        "exited by itself after parking, not killed by the signal"
+    );
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(m["complete"], false);
+    assert_eq!(m["outcome"], "interrupted");
+    assert!(m["simulated_s"].as_f64().unwrap() < 120.0);
+}
+
+/// Every scenario under `scenarios/` passes its own criteria (issue 8).
+#[test]
+fn every_shipped_scenario_passes() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut names: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 3, "{names:?}");
+    let out = temp_dir("scenarios");
+    for scenario in names {
+        let stem = scenario.file_stem().unwrap().to_str().unwrap().to_owned();
+        let o = stewart(&[
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.join(&stem).to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{stem}: {}{}",
+            String::from_utf8_lossy(&o.stdout),
+            stderr(&o)
+        );
+    }
+}

@@ -1,0 +1,221 @@
+//! `sweep`: grids, shards and merges, Monte Carlo, declared sweeps.
+
+use std::path::Path;
+
+use crate::util::{stderr, stewart, temp_dir, write_scenario};
+const SWEEP_BASE: &str = r#"
+[scenario]
+name = "sw"
+duration_s = 2.0
+[plant]
+mechanics = "analytic"
+[payload]
+mass_kg = 500.0
+[trajectory]
+kind = "table2-circle"
+[controller]
+kind = "pid"
+[criteria]
+rms_leg_error_mm = 1.0
+"#;
+
+fn csv_rows(path: &Path) -> Vec<String> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(str::to_owned)
+        .collect()
+}
+
+#[test]
+fn a_sweep_declared_in_the_file_runs_without_flags_and_bad_ones_are_named() {
+    let dir = temp_dir("sweep_in_file");
+    let text =
+        format!("{SWEEP_BASE}\n[sweep]\nvary = [\"payload_kg=0..500:2\", \"f=0.25..0.5:2\"]\n");
+    let scenario = write_scenario(&dir, "declared", &text);
+    let out = dir.join("out");
+    let o = stewart(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let rows = csv_rows(&out.join("sweep.csv"));
+    assert_eq!(rows.len(), 1 + 4, "{rows:?}");
+    assert!(rows[0].starts_with("run,payload_kg,f,pass"));
+    let bad = write_scenario(
+        &dir,
+        "bad-sweep",
+        &format!("{SWEEP_BASE}\n[sweep]\nvary = [\"mass=0..500:2\"]\n"),
+    );
+    let o = stewart(&[
+        "run",
+        bad.to_str().unwrap(),
+        "--out",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("bad-sweep.toml") && e.contains("sweep.vary[0]") && e.contains("\"mass\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn sweep_runs_the_grid_and_shards_merge_back_to_it() {
+    let dir = temp_dir("sweep");
+    let scenario = write_scenario(&dir, "sw", SWEEP_BASE);
+    let s = scenario.to_str().unwrap();
+    let full = dir.join("full");
+    let o = stewart(&[
+        "sweep",
+        s,
+        "--vary",
+        "payload_kg=0..500:3",
+        "--vary",
+        "f=0.25..0.5:2",
+        "--out",
+        full.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        stderr(&o)
+    );
+    let rows = csv_rows(&full.join("sweep.csv"));
+    assert_eq!(rows.len(), 1 + 6, "{rows:?}");
+    assert!(rows[0].starts_with("run,payload_kg,f,pass"));
+    assert!(
+        rows[1].starts_with("0,0,0.25,true") && rows[6].starts_with("5,500,0.5,true"),
+        "{rows:?}"
+    );
+    for i in 0..6 {
+        assert!(full.join(format!("run-{i:04}/metrics.json")).exists());
+    }
+    // Two shards, merged, give the same table.
+    let shards = dir.join("shards");
+    for k in ["1/2", "2/2"] {
+        let o = stewart(&[
+            "sweep",
+            s,
+            "--vary",
+            "payload_kg=0..500:3",
+            "--vary",
+            "f=0.25..0.5:2",
+            "--shard",
+            k,
+            "--out",
+            shards.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    }
+    let merged = dir.join("merged");
+    let o = stewart(&[
+        "sweep",
+        "--merge",
+        shards.join("sweep-shard-1-of-2.csv").to_str().unwrap(),
+        shards.join("sweep-shard-2-of-2.csv").to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let strip = |rows: Vec<String>| {
+        rows.into_iter()
+            .map(|r| r.rsplit_once(',').unwrap().0.to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        strip(csv_rows(&merged.join("sweep.csv"))),
+        strip(rows),
+        "everything but the wall-clock column agrees"
+    );
+}
+
+#[test]
+fn adaptation_rates_are_swept_and_reach_the_controller() {
+    let dir = temp_dir("sweep_gamma");
+    let adaptive = SWEEP_BASE.replace("kind = \"pid\"", "kind = \"adaptive-backstepping\"");
+    let scenario = write_scenario(&dir, "sw", &adaptive);
+    let out = dir.join("out");
+    let o = stewart(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--vary",
+        "gamma_r=0..0.3:2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let rows = csv_rows(&out.join("sweep.csv"));
+    assert_eq!(rows.len(), 1 + 2, "{rows:?}");
+    assert!(rows[0].starts_with("run,gamma_r,pass"), "{rows:?}");
+    // No adaptation and γ_r = 0.3 fly differently: the figures after the
+    // varied value differ (the last column, the real-time factor, aside).
+    let figures = |row: &str| {
+        let cols: Vec<&str> = row.split(',').collect();
+        cols[3..cols.len() - 1].join(",")
+    };
+    assert_ne!(figures(&rows[1]), figures(&rows[2]), "{rows:?}");
+    // On another controller the rate means nothing: refused before any run.
+    let pid = write_scenario(&dir, "pid", SWEEP_BASE);
+    let o = stewart(&[
+        "sweep",
+        pid.to_str().unwrap(),
+        "--vary",
+        "gamma_r=0..0.3:2",
+        "--out",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("pid.toml") && stderr(&o).contains("not adaptive-backstepping"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.join("bad").exists());
+}
+
+#[test]
+fn monte_carlo_sweep_is_deterministic_per_seed_and_checks_every_run_first() {
+    let dir = temp_dir("sweep_mc");
+    let scenario = write_scenario(&dir, "sw", SWEEP_BASE);
+    let s = scenario.to_str().unwrap();
+    let run_mc = |out: &str| {
+        let o = stewart(&[
+            "sweep",
+            s,
+            "--vary",
+            "payload_kg=100..400:1",
+            "--monte-carlo",
+            "3",
+            "--seed",
+            "9",
+            "--out",
+            dir.join(out).to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        csv_rows(&dir.join(out).join("sweep.csv"))
+            .into_iter()
+            .map(|r| r.split(',').take(2).collect::<Vec<_>>().join(","))
+            .collect::<Vec<_>>()
+    };
+    let (a, b) = (run_mc("a"), run_mc("b"));
+    assert_eq!(a, b);
+    assert_eq!(a.len(), 4);
+    // A varied value out of range stops the sweep before any run.
+    let o = stewart(&[
+        "sweep",
+        s,
+        "--vary",
+        "payload_kg=0..5000:2",
+        "--out",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("payload_kg = 5000"), "{}", stderr(&o));
+    assert!(!dir.join("bad").exists());
+}
