@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::util::{SHORT_SINE, stderr, stewart, temp_dir, write_scenario};
+use crate::util::{SHORT_SINE, assert_exit, stderr, stewart, temp_dir, write_scenario};
 #[test]
 fn run_writes_versioned_metrics_and_passes() {
     let dir = temp_dir("run_pass");
@@ -17,13 +17,7 @@ fn run_writes_versioned_metrics_and_passes() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        stderr(&o)
-    );
+    assert_exit(&o, 0);
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(m["schema_version"], 1);
@@ -67,21 +61,23 @@ fn bad_scenarios_exit_2_before_running_naming_file_field_and_value() {
     let cases = [
         (
             "unknown-key",
-            SHORT_SINE.replace("[controller]\nkind", "[controller]\ngain = 3\nkind"),
-            "unknown field `gain`",
+            SHORT_SINE.replace("[plant]\n", "[plant]\nstiffness = 1\n"),
+            "unknown field `stiffness`",
         ),
         (
             "bad-value",
-            SHORT_SINE.replace("duration_s = 3.0", "duration_s = -3.0"),
-            "field `scenario.duration_s` = -3",
+            SHORT_SINE.replace(
+                "mechanics = \"analytic\"",
+                "mechanics = \"analytic\"\nperiod_ms = 20.0",
+            ),
+            "field `plant.period_ms` = 20",
         ),
         (
             "outside",
             SHORT_SINE
-                .replace("amplitude_mm = 20.0", "amplitude_mm = 150.0")
-                .replace("frequency_hz = 0.5", "frequency_hz = 0.1")
-                .replace("blend_s = 1.0", "blend_s = 3.0")
-                .replace("duration_s = 3.0", "duration_s = 6.0"),
+                .replace("axis = \"heave\"", "axis = \"surge\"")
+                .replace("amplitude_mm = 20.0", "amplitude_mm = 400.0")
+                .replace("frequency_hz = 0.5", "frequency_hz = 0.05"),
             "leaves the workspace",
         ),
     ];

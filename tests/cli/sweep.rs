@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::util::{stderr, stewart, temp_dir, write_scenario};
+use crate::util::{assert_exit, stderr, stewart, temp_dir, write_scenario};
 const SWEEP_BASE: &str = r#"
 [scenario]
 name = "sw"
@@ -79,13 +79,7 @@ fn sweep_runs_the_grid_and_shards_merge_back_to_it() {
         "--out",
         full.to_str().unwrap(),
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        stderr(&o)
-    );
+    assert_exit(&o, 0);
     let rows = csv_rows(&full.join("sweep.csv"));
     assert_eq!(rows.len(), 1 + 6, "{rows:?}");
     assert!(rows[0].starts_with("run,payload_kg,f,pass"));

@@ -25,24 +25,8 @@ pub fn temp_dir(name: &str) -> PathBuf {
     dir
 }
 
-/// A 3 s heave sine on the analytic plant with PID.
-pub const SHORT_SINE: &str = r#"
-[scenario]
-name = "short"
-duration_s = 3.0
-[plant]
-mechanics = "analytic"
-[trajectory]
-kind = "axis-sine"
-axis = "heave"
-amplitude_mm = 20.0
-frequency_hz = 0.5
-blend_s = 1.0
-[controller]
-kind = "pid"
-[criteria]
-rms_leg_error_mm = 1.0
-"#;
+/// A 3 s heave sine on the analytic plant with PID (`tests/fixtures/`).
+pub const SHORT_SINE: &str = include_str!("../fixtures/short-sine.toml");
 
 /// The JSON a successful command printed.
 pub fn json(output: &Output) -> serde_json::Value {
@@ -64,4 +48,15 @@ pub fn write_scenario(dir: &Path, name: &str, text: &str) -> PathBuf {
     let path = dir.join(format!("{name}.toml"));
     std::fs::write(&path, text).unwrap();
     path
+}
+
+/// Asserts the exit code, showing what the command printed when it differs.
+pub fn assert_exit(o: &Output, code: i32) {
+    assert_eq!(
+        o.status.code(),
+        Some(code),
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        stderr(o)
+    );
 }

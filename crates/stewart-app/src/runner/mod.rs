@@ -5,6 +5,7 @@
 //! simulation has (the truth metrics, the time series, the truth side of the
 //! recording) as observers of its truth, and runs it.
 
+mod chain;
 mod controllers;
 pub mod metrics;
 mod recorder;
@@ -20,6 +21,7 @@ use stewart_rig::step_loop;
 
 use crate::recording::RecordingOptions;
 use crate::scenario::Scenario;
+use chain::Chain;
 pub use controllers::controller_for;
 pub use metrics::{LoopFigures, Metrics, TimeSeries, TrackingMetrics, TruthMetrics};
 pub use simulated::{rig_builder, simulated_rig};
@@ -62,40 +64,6 @@ impl RigRun {
     }
 }
 
-/// Sends each call to the tracking metrics, then to the caller's observer.
-struct Fan<'a> {
-    tracking: TrackingMetrics,
-    next: Option<&'a mut dyn Observer>,
-}
-
-impl Observer for Fan<'_> {
-    fn on_period(
-        &mut self,
-        sample: &SensorSample,
-        reference: &Reference,
-        command: &ValveCommand,
-        controller: &dyn Controller,
-    ) {
-        self.tracking
-            .on_period(sample, reference, command, controller);
-        if let Some(o) = &mut self.next {
-            o.on_period(sample, reference, command, controller);
-        }
-    }
-
-    fn on_parking(&mut self, sample: &SensorSample, command: &ValveCommand) {
-        if let Some(o) = &mut self.next {
-            o.on_parking(sample, command);
-        }
-    }
-
-    fn on_event(&mut self, event: &SafetyEvent) {
-        if let Some(o) = &mut self.next {
-            o.on_event(event);
-        }
-    }
-}
-
 /// Runs `controller` on `rig` along `scenario`'s trajectory for its
 /// duration, behind the safety supervisor, then parks; `stop` ends it early.
 ///
@@ -119,9 +87,10 @@ pub fn run_rig<R: Rig>(
         duration: scenario.duration,
         deadline: Some(SIMULATION_DEADLINE.max(scenario.period)),
     };
-    let mut fan = Fan {
-        tracking: TrackingMetrics::new(scenario.criteria.window_start),
-        next: observer,
+    let mut tracking = TrackingMetrics::new(scenario.criteria.window_start);
+    let mut chain = Chain {
+        first: Some(&mut tracking),
+        second: observer,
     };
     let wall = Instant::now();
     let report = step_loop::run(
@@ -130,12 +99,12 @@ pub fn run_rig<R: Rig>(
         &reference,
         &config,
         stop,
-        &mut fan,
+        &mut chain,
     )
     .with_context(|| format!("running {}", scenario.path.display()))?;
     Ok(RigRun {
         report,
-        tracking: fan.tracking,
+        tracking,
         saturated_periods: rig.saturated_periods(),
         wall_time: wall.elapsed().as_secs_f64(),
     })
@@ -180,7 +149,7 @@ pub fn run_scenario_with(
     )?));
     rig.observe_truth(Box::new(series.clone()));
     let mut recording = recorder::Recording::start(hooks.recording, scenario, &mut rig)?;
-    let mut chain = recorder::Chain {
+    let mut chain = Chain {
         first: recording.observer(),
         second: hooks
             .observer

@@ -7,23 +7,7 @@ use std::path::Path;
 use super::Scenario;
 
 /// A 3 s heave sine on the analytic plant with PID, valid as it is.
-const SHORT_SINE: &str = r#"
-[scenario]
-name = "short"
-duration_s = 3.0
-[plant]
-mechanics = "analytic"
-[trajectory]
-kind = "axis-sine"
-axis = "heave"
-amplitude_mm = 20.0
-frequency_hz = 0.5
-blend_s = 1.0
-[controller]
-kind = "pid"
-[criteria]
-rms_leg_error_mm = 1.0
-"#;
+const SHORT_SINE: &str = include_str!("../../../../tests/fixtures/short-sine.toml");
 
 fn parse(name: &str, text: &str) -> anyhow::Result<Scenario> {
     // A path beside the shipped scenarios, so relative files resolve there.
