@@ -22,6 +22,7 @@ pub mod perf;
 pub mod recording;
 pub mod runner;
 pub mod scenario;
+pub mod sweep;
 pub mod units;
 
 /// What most callers need.

@@ -11,7 +11,9 @@ pub mod metrics;
 mod recorder;
 mod simulated;
 
+use std::cell::RefCell;
 use std::path::Path;
+use std::rc::Rc;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
@@ -100,8 +102,7 @@ pub fn run_rig<R: Rig>(
         &config,
         stop,
         &mut chain,
-    )
-    .with_context(|| format!("running {}", scenario.path.display()))?;
+    )?;
     Ok(RigRun {
         report,
         tracking,
@@ -140,9 +141,9 @@ pub fn run_scenario_with(
 ) -> Result<Metrics> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let mut rig = simulated_rig(scenario)?;
-    let truth = std::rc::Rc::new(std::cell::RefCell::new(TruthMetrics::new(scenario)));
+    let truth = Rc::new(RefCell::new(TruthMetrics::new(scenario)));
     rig.observe_truth(Box::new(truth.clone()));
-    let series = std::rc::Rc::new(std::cell::RefCell::new(TimeSeries::create(
+    let series = Rc::new(RefCell::new(TimeSeries::create(
         out,
         &scenario.geometry,
         &scenario.trajectory,
