@@ -98,6 +98,7 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer, noise_vol
     let config = LoopConfig {
         duration: 60.0,
         deadline: Some(1.0),
+        ..LoopConfig::new(60.0)
     };
     let report = run(
         &mut rig,

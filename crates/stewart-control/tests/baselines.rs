@@ -89,6 +89,7 @@ fn run_circle(controller: &mut dyn Controller) -> (f64, f64, RunOutcome) {
         &LoopConfig {
             duration: 60.0,
             deadline: Some(TEST_DEADLINE),
+            ..LoopConfig::new(60.0)
         },
         &AtomicBool::new(false),
         &mut obs,

@@ -10,6 +10,7 @@
 
 pub mod controller;
 pub mod dummy;
+pub mod lifecycle;
 pub mod rig;
 pub mod sample;
 pub mod step_loop;
@@ -18,7 +19,7 @@ pub mod supervisor;
 /// The types most callers need.
 pub mod prelude {
     pub use crate::controller::{Controller, Reference, Signals};
-    pub use crate::rig::{Lifecycle, Rig, RigError, RigInfo, Severity};
+    pub use crate::rig::{Lifecycle, Rig, RigError, RigInfo, Severity, Tick};
     pub use crate::sample::{SensorSample, ValveCommand};
     pub use crate::step_loop::{LoopConfig, NoObserver, Observer, RunOutcome, RunReport, run};
     pub use crate::supervisor::{SafetyConfig, SafetyEvent, Supervisor};

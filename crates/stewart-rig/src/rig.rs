@@ -1,15 +1,23 @@
 //! The hardware interface and its lifecycle.
 //!
-//! | state | reached by | `read` | `write` | `wait` |
-//! |---|---|---|---|---|
-//! | `Unconfigured` | construction | no | no | no |
-//! | `Inactive` | `configure`, `deactivate` | yes (sensors live) | zero only | no |
-//! | `Active` | `activate` | yes | yes | yes |
-//! | `Parking` | `park` | yes | yes (the supervisor's parking move) | yes |
-//! | `Finalized` | `shutdown` | no | no | no |
+//! Each call in each state, and where it leads (– refused with
+//! [`RigError::Lifecycle`], the state unchanged):
 //!
-//! `deactivate` always writes zero to every channel first. An implementation
-//! returns [`RigError::Lifecycle`] for a call its state does not allow.
+//! | call | `Unconfigured` | `Inactive` | `Active` | `Parking` | `Finalized` |
+//! |---|---|---|---|---|---|
+//! | `configure` | `Inactive` | `Inactive` | – | – | – |
+//! | `activate` | – | `Active` | – | – | – |
+//! | `read` | – | yes (sensors live) | yes | yes | – |
+//! | `write` | – | – | yes | yes (the supervisor's parking move) | – |
+//! | `wait` | – | – | yes | yes | – |
+//! | `park` | – | – | `Parking` | – | – |
+//! | `deactivate` | – | `Inactive` | `Inactive` | `Inactive` | – |
+//! | `shutdown` | `Finalized` | `Finalized` | – | – | – |
+//!
+//! `deactivate` always writes zero to every channel; `shutdown` releases the
+//! hardware and allows nothing after it. The table is data
+//! ([`crate::lifecycle::transition`]), which every implementation asks, and
+//! [`crate::lifecycle::check_conformance`] tests an implementation against it.
 
 use crate::sample::{SensorSample, ValveCommand};
 
@@ -71,6 +79,16 @@ impl RigError {
     }
 }
 
+/// What [`Rig::wait`] woke for: the start of a control period.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tick {
+    /// Time of the period's start on the rig's clock [s] (simulated time, or
+    /// the wall clock since activation).
+    pub time: f64,
+    /// Whole periods that passed unserved before this one (0 when on time).
+    pub missed: u64,
+}
+
 /// Static facts about a rig the supervisor and the loop need.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigInfo {
@@ -118,11 +136,11 @@ pub trait Rig {
     fn write(&mut self, command: &ValveCommand) -> Result<(), RigError>;
 
     /// Waits for the start of the next control period (sleeps on a real rig,
-    /// advances the physics by one period in simulation).
+    /// advances the physics by one period in simulation) and says which.
     ///
     /// # Errors
     /// [`RigError`] when the rig fails meanwhile.
-    fn wait(&mut self) -> Result<(), RigError>;
+    fn wait(&mut self) -> Result<Tick, RigError>;
 
     /// `Active → Parking`: the caller will now drive the parking move.
     ///
@@ -130,9 +148,16 @@ pub trait Rig {
     /// [`RigError::Lifecycle`] from another state.
     fn park(&mut self) -> Result<(), RigError>;
 
-    /// `Active | Parking → Inactive`, writing zero to every channel first.
+    /// `Inactive | Active | Parking → Inactive`, writing zero to every
+    /// channel.
     ///
     /// # Errors
     /// [`RigError`] when zero cannot be written.
     fn deactivate(&mut self) -> Result<(), RigError>;
+
+    /// `Unconfigured | Inactive → Finalized`: releases the hardware.
+    ///
+    /// # Errors
+    /// [`RigError::Lifecycle`] from another state (deactivate first).
+    fn shutdown(&mut self) -> Result<(), RigError>;
 }

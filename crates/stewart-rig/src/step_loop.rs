@@ -1,22 +1,47 @@
-//! The one loop every run uses, simulated or real: read, update, write, wait.
-//! Only `wait` differs between simulated and wall-clock time.
+//! The one loop every run uses, simulated or real: read, update, write,
+//! wait. Only `wait` differs between simulated and wall-clock time; the loop
+//! runs to the duration on the rig's own clock.
+//!
+//! # When the loop falls behind
+//! A period is late when its sample is lost (a [`Severity::Retry`] read) or
+//! when [`Rig::wait`] reports missed ticks. The loop then holds the command
+//! the valves already have and goes on, for up to
+//! [`LoopConfig::max_late_periods`] late periods in a row; one more and the
+//! supervisor parks ([`FaultReason::LateTooLong`]). An on-time period
+//! resets the count. A rig error that asks to park ([`Severity::Park`])
+//! parks; one that says the rig is not usable ([`Severity::Stop`]) zeroes
+//! the outputs and deactivates without a parking move.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use crate::controller::{Controller, Reference};
-use crate::rig::{Rig, RigError, Severity};
+use crate::rig::{Rig, RigError, Severity, Tick};
 use crate::sample::{SensorSample, ValveCommand};
 use crate::supervisor::{FaultReason, SafetyEvent, Supervisor};
 
 /// Settings of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LoopConfig {
-    /// Length of the run [s].
+    /// Length of the run on the rig's clock [s].
     pub duration: f64,
-    /// Wall-clock deadline of one controller update [s]. Default: the period.
+    /// Wall-clock deadline of one period's work, read to write [s]. `None`:
+    /// the period.
     pub deadline: Option<f64>,
+    /// Late periods in a row the loop rides out before it parks. Default 3.
+    pub max_late_periods: u64,
+}
+
+impl LoopConfig {
+    /// A run of `duration` [s] with the default deadline and tolerance.
+    pub fn new(duration: f64) -> Self {
+        Self {
+            duration,
+            deadline: None,
+            max_late_periods: 3,
+        }
+    }
 }
 
 /// How a run ended.
@@ -35,14 +60,22 @@ pub enum RunOutcome {
 pub struct RunReport {
     /// How it ended.
     pub outcome: RunOutcome,
-    /// Control periods run before any parking.
+    /// Control periods run before any parking (late ones included).
     pub periods: usize,
     /// Periods spent parking or holding.
     pub parking_periods: usize,
-    /// Periods in which the controller update took longer than the period.
+    /// Periods whose work, read to write, took longer than the period.
     pub overruns: usize,
     /// Longest controller update [s].
     pub worst_update: f64,
+    /// Longest period's work, read to write [s].
+    pub worst_period: f64,
+    /// Ticks the rig reported missed.
+    pub missed_ticks: u64,
+    /// Periods whose sample was lost and the command held.
+    pub retries: usize,
+    /// Whether the rig parked (false when it stopped without a parking move).
+    pub parked: bool,
     /// Every safety event.
     pub events: Vec<SafetyEvent>,
 }
@@ -69,13 +102,51 @@ pub trait Observer {
 pub struct NoObserver;
 impl Observer for NoObserver {}
 
+/// What a failed call asks of the loop: the supervisor latches the fault,
+/// a parking one or a stopping one by the error's severity.
 fn rig_error(rig: &mut Supervisor<impl Rig>, time: f64, e: &RigError) {
-    rig.raise(time, None, FaultReason::Rig(e.to_string()));
+    let reason = match e.severity() {
+        Severity::Stop => FaultReason::RigStopped(e.to_string()),
+        Severity::Retry | Severity::Park => FaultReason::Rig(e.to_string()),
+    };
+    rig.raise(time, None, reason);
 }
 
-/// Runs `controller` on `rig` along `reference` for `config.duration`, then
-/// parks; on a fault or when `stop` is set, parks (or stops) early. The rig
-/// is left deactivated (outputs zero) in every case.
+/// Counts of late periods in a row, against the tolerance.
+struct Lateness {
+    in_a_row: u64,
+    limit: u64,
+}
+
+impl Lateness {
+    /// Adds `periods` late ones (none resets); true when past the limit.
+    fn add(&mut self, periods: u64) -> bool {
+        self.in_a_row = if periods == 0 {
+            0
+        } else {
+            self.in_a_row + periods
+        };
+        self.in_a_row > self.limit
+    }
+}
+
+/// Waits for the next period: counts it and its missed ticks; returns the
+/// tick and how many periods were late, `late_now` of them before the wait.
+fn next_tick<R: Rig>(
+    rig: &mut Supervisor<R>,
+    report: &mut RunReport,
+    late_now: u64,
+) -> Result<(Tick, u64), RigError> {
+    let tick = rig.wait()?;
+    report.periods += 1;
+    report.missed_ticks += tick.missed;
+    Ok((tick, late_now + tick.missed))
+}
+
+/// Runs `controller` on `rig` along `reference` until the rig's clock
+/// reaches `config.duration`, then parks; on a fault or when `stop` is set,
+/// parks (or stops) early. The rig is left deactivated (outputs zero) in
+/// every case.
 ///
 /// # Errors
 /// [`RigError`] when the rig cannot be configured, activated or deactivated;
@@ -92,27 +163,65 @@ pub fn run<R: Rig, C: Controller>(
     rig.activate()?;
     let period = rig.info().period;
     let deadline = config.deadline.unwrap_or(period);
-    let total = (config.duration / period).round() as usize;
+    // The last period starts before the end, to half a period's rounding.
+    let end = config.duration - 0.5 * period;
     let mut report = RunReport {
         outcome: RunOutcome::Completed,
         periods: 0,
         parking_periods: 0,
         overruns: 0,
         worst_update: 0.0,
+        worst_period: 0.0,
+        missed_ticks: 0,
+        retries: 0,
+        parked: false,
         events: Vec::new(),
     };
+    let mut late = Lateness {
+        in_a_row: 0,
+        limit: config.max_late_periods,
+    };
     let mut seen_events = 0;
-    let mut last_sample = None;
-    for _ in 0..total {
+    let mut now: Option<f64> = None;
+    while now.is_none_or(|t| t < end) {
+        let time = now.unwrap_or(0.0);
+        let started = Instant::now();
         let sample = match rig.read() {
             Ok(s) => s,
-            Err(e) if e.severity() == Severity::Retry => continue,
+            Err(e) if e.severity() == Severity::Retry => {
+                // The sample is lost: hold what the valves have, next period.
+                report.retries += 1;
+                let held = rig.applied_command();
+                if let Err(e) = rig.write(&held) {
+                    rig_error(rig, time, &e);
+                    break;
+                }
+                match next_tick(rig, &mut report, 1) {
+                    Ok((tick, periods)) => {
+                        now = Some(tick.time);
+                        if late.add(periods) {
+                            rig.raise(
+                                tick.time,
+                                None,
+                                FaultReason::LateTooLong {
+                                    periods: late.in_a_row,
+                                },
+                            );
+                            break;
+                        }
+                    }
+                    Err(e) => {
+                        rig_error(rig, time, &e);
+                        break;
+                    }
+                }
+                continue;
+            }
             Err(e) => {
-                rig_error(rig, last_sample.map_or(0.0, |s: SensorSample| s.time), &e);
+                rig_error(rig, time, &e);
                 break;
             }
         };
-        last_sample = Some(sample);
         if stop.load(Ordering::SeqCst) {
             rig.raise(sample.time, None, FaultReason::Interrupted);
         }
@@ -120,13 +229,11 @@ pub fn run<R: Rig, C: Controller>(
             break;
         }
         let r = reference(sample.time);
-        let started = Instant::now();
+        let update_started = Instant::now();
         let update = catch_unwind(AssertUnwindSafe(|| controller.update(&sample, &r)));
-        let took = started.elapsed().as_secs_f64();
-        report.worst_update = report.worst_update.max(took);
-        if took > period {
-            report.overruns += 1;
-        }
+        report.worst_update = report
+            .worst_update
+            .max(update_started.elapsed().as_secs_f64());
         let command = match update {
             Ok(c) => c,
             Err(panic) => {
@@ -139,6 +246,15 @@ pub fn run<R: Rig, C: Controller>(
                 break;
             }
         };
+        if let Err(e) = rig.write(&command) {
+            rig_error(rig, sample.time, &e);
+            break;
+        }
+        let took = started.elapsed().as_secs_f64();
+        report.worst_period = report.worst_period.max(took);
+        if took > period {
+            report.overruns += 1;
+        }
         if took > deadline {
             rig.raise(
                 sample.time,
@@ -146,20 +262,30 @@ pub fn run<R: Rig, C: Controller>(
                 FaultReason::DeadlineMissed { took, deadline },
             );
         }
-        if let Err(e) = rig.write(&command) {
-            rig_error(rig, sample.time, &e);
-            break;
-        }
         observer.on_period(&sample, &r, &command, controller);
         for event in &rig.events()[seen_events..] {
             observer.on_event(event);
         }
         seen_events = rig.events().len();
-        if let Err(e) = rig.wait() {
-            rig_error(rig, sample.time, &e);
-            break;
+        match next_tick(rig, &mut report, 0) {
+            Ok((tick, periods)) => {
+                now = Some(tick.time);
+                if late.add(periods) {
+                    rig.raise(
+                        tick.time,
+                        None,
+                        FaultReason::LateTooLong {
+                            periods: late.in_a_row,
+                        },
+                    );
+                    break;
+                }
+            }
+            Err(e) => {
+                rig_error(rig, sample.time, &e);
+                break;
+            }
         }
-        report.periods += 1;
     }
     for event in &rig.events()[seen_events..] {
         observer.on_event(event);
@@ -170,7 +296,12 @@ pub fn run<R: Rig, C: Controller>(
         Some(f) if f.reason == FaultReason::Interrupted => RunOutcome::Interrupted,
         Some(f) => RunOutcome::Faulted(f.clone()),
     };
-    park(rig, &mut report, observer);
+    let unusable = rig
+        .fault()
+        .is_some_and(|f| matches!(f.reason, FaultReason::RigStopped(_)));
+    if !unusable {
+        report.parked = park(rig, &mut report, observer);
+    }
     for event in &rig.events()[seen_events..] {
         observer.on_event(event);
     }
@@ -179,21 +310,26 @@ pub fn run<R: Rig, C: Controller>(
     Ok(report)
 }
 
-/// The parking move (or stop) until it reports done.
-fn park<R: Rig>(rig: &mut Supervisor<R>, report: &mut RunReport, observer: &mut dyn Observer) {
+/// The parking move (or stop) until it reports done; false when the rig
+/// would not park.
+fn park<R: Rig>(
+    rig: &mut Supervisor<R>,
+    report: &mut RunReport,
+    observer: &mut dyn Observer,
+) -> bool {
     if rig.park().is_err() {
-        return;
+        return false;
     }
     loop {
-        let Ok(sample) = rig.read() else { return };
+        let Ok(sample) = rig.read() else { return true };
         let (command, done) = rig.parking_command(&sample);
         if rig.write(&command).is_err() {
-            return;
+            return true;
         }
         observer.on_parking(&sample, &command);
         report.parking_periods += 1;
         if done || rig.wait().is_err() {
-            return;
+            return true;
         }
     }
 }

@@ -131,6 +131,7 @@ fn run_and_check(
         &LoopConfig {
             duration: 3.0,
             deadline: Some(TEST_DEADLINE),
+            ..LoopConfig::new(3.0)
         },
         stop,
         observer,
@@ -351,7 +352,7 @@ fn run_with_sensor_fault(fault: SensorFault) -> (RunReport, Geometry) {
         fn write(&mut self, c: &ValveCommand) -> Result<(), RigError> {
             self.rig.write(c)
         }
-        fn wait(&mut self) -> Result<(), RigError> {
+        fn wait(&mut self) -> Result<Tick, RigError> {
             self.rig.wait()
         }
         fn park(&mut self) -> Result<(), RigError> {
@@ -359,6 +360,9 @@ fn run_with_sensor_fault(fault: SensorFault) -> (RunReport, Geometry) {
         }
         fn deactivate(&mut self) -> Result<(), RigError> {
             self.rig.deactivate()
+        }
+        fn shutdown(&mut self) -> Result<(), RigError> {
+            self.rig.shutdown()
         }
     }
     let g = rig();
@@ -381,6 +385,7 @@ fn run_with_sensor_fault(fault: SensorFault) -> (RunReport, Geometry) {
         &LoopConfig {
             duration: 3.0,
             deadline: Some(TEST_DEADLINE),
+            ..LoopConfig::new(3.0)
         },
         &AtomicBool::new(false),
         &mut observer,
@@ -503,8 +508,11 @@ impl Rig for Recording {
         self.0.lock().unwrap().push(format!("write {}", c.volts[0]));
         Ok(())
     }
-    fn wait(&mut self) -> Result<(), RigError> {
-        Ok(())
+    fn wait(&mut self) -> Result<Tick, RigError> {
+        Ok(Tick {
+            time: 0.0,
+            missed: 0,
+        })
     }
     fn park(&mut self) -> Result<(), RigError> {
         self.1 = Lifecycle::Parking;
@@ -513,6 +521,10 @@ impl Rig for Recording {
     fn deactivate(&mut self) -> Result<(), RigError> {
         self.0.lock().unwrap().push("zero".into());
         self.1 = Lifecycle::Inactive;
+        Ok(())
+    }
+    fn shutdown(&mut self) -> Result<(), RigError> {
+        self.1 = Lifecycle::Finalized;
         Ok(())
     }
 }
@@ -560,6 +572,7 @@ fn controller_panic_parks_the_rapier_plant_too() {
         &LoopConfig {
             duration: 1.0,
             deadline: Some(TEST_DEADLINE),
+            ..LoopConfig::new(1.0)
         },
         &AtomicBool::new(false),
         &mut NoObserver,

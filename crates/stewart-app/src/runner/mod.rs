@@ -88,6 +88,7 @@ pub fn run_rig<R: Rig>(
     let config = LoopConfig {
         duration: scenario.duration,
         deadline: Some(SIMULATION_DEADLINE.max(scenario.period)),
+        ..LoopConfig::new(scenario.duration)
     };
     let mut tracking = TrackingMetrics::new(scenario.criteria.window_start);
     let mut chain = Chain {
@@ -103,6 +104,7 @@ pub fn run_rig<R: Rig>(
         stop,
         &mut chain,
     )?;
+    rig.shutdown()?;
     Ok(RigRun {
         report,
         tracking,

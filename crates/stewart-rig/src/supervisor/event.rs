@@ -49,8 +49,16 @@ pub enum FaultReason {
     },
     /// A stop was requested (Ctrl-C, SIGTERM).
     Interrupted,
-    /// The rig reported an error.
+    /// The rig reported an error it can park after.
     Rig(String),
+    /// The rig reported that it is not usable: outputs zeroed, no parking
+    /// move.
+    RigStopped(String),
+    /// The loop fell behind the rig's clock for too many periods in a row.
+    LateTooLong {
+        /// Periods late in a row (missed ticks and reads to retry).
+        periods: u64,
+    },
 }
 
 impl FaultReason {
@@ -102,6 +110,10 @@ impl fmt::Display for FaultReason {
             FaultReason::SensorDropout { samples } => write!(f, "{samples} samples lost in a row"),
             FaultReason::Interrupted => write!(f, "stop requested"),
             FaultReason::Rig(m) => write!(f, "rig error: {m}"),
+            FaultReason::RigStopped(m) => write!(f, "rig not usable: {m}"),
+            FaultReason::LateTooLong { periods } => {
+                write!(f, "{periods} periods late in a row")
+            }
         }
     }
 }

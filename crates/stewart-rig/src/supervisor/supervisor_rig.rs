@@ -5,7 +5,7 @@ use nalgebra::Vector6;
 use super::config::SafetyConfig;
 use super::event::{FaultReason, SafetyEvent};
 use super::parking::Parking;
-use crate::rig::{Lifecycle, Rig, RigError, RigInfo};
+use crate::rig::{Lifecycle, Rig, RigError, RigInfo, Tick};
 use crate::sample::{SensorSample, ValveCommand};
 
 /// A [`Rig`] wrapping `R` with the safety checks of [the module](super).
@@ -64,6 +64,14 @@ impl<R: Rig> Supervisor<R> {
     /// The latched fault, if any.
     pub fn fault(&self) -> Option<&SafetyEvent> {
         self.fault.as_ref()
+    }
+
+    /// The command the valves hold now, after saturation and slew limits
+    /// [V].
+    pub fn applied_command(&self) -> ValveCommand {
+        ValveCommand {
+            volts: self.last_command,
+        }
     }
 
     /// Periods in which at least one command was saturated.
@@ -229,7 +237,7 @@ impl<R: Rig> Rig for Supervisor<R> {
         self.inner.write(&ValveCommand { volts })
     }
 
-    fn wait(&mut self) -> Result<(), RigError> {
+    fn wait(&mut self) -> Result<Tick, RigError> {
         self.inner.wait()
     }
 
@@ -240,6 +248,10 @@ impl<R: Rig> Rig for Supervisor<R> {
     fn deactivate(&mut self) -> Result<(), RigError> {
         self.last_command = Vector6::zeros();
         self.inner.deactivate()
+    }
+
+    fn shutdown(&mut self) -> Result<(), RigError> {
+        self.inner.shutdown()
     }
 }
 
@@ -260,26 +272,17 @@ mod tests {
     use crate::dummy::DummyRig;
 
     fn dummy() -> Supervisor<DummyRig> {
-        let info = RigInfo {
-            period: 1e-3,
-            length_min: [0.5; 6],
-            length_max: [0.75; 6],
-            max_volts: 10.0,
-        };
-        let sample = SensorSample {
-            time: 0.0,
-            leg_length: Vector6::repeat(0.625),
-            leg_rate: Vector6::zeros(),
-            dropped: [false; 6],
-            deflection: None,
-            deflection_rate: None,
-            chamber_pressure: None,
-            supply_pressure: None,
-        };
-        let mut s = Supervisor::new(DummyRig::new(info, sample), SafetyConfig::default());
+        let mut s = Supervisor::new(DummyRig::example(), SafetyConfig::default());
         s.configure().unwrap();
         s.activate().unwrap();
         s
+    }
+
+    #[test]
+    fn the_supervisor_follows_the_lifecycle_of_its_rig() {
+        crate::lifecycle::check_conformance(|| {
+            Supervisor::new(DummyRig::example(), SafetyConfig::default())
+        });
     }
 
     #[test]

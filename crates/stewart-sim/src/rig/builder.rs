@@ -5,7 +5,7 @@
 use nalgebra::Vector6;
 use stewart_model::geometry::Geometry;
 use stewart_model::pose::Pose;
-use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo};
+use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Tick};
 use stewart_rig::sample::{SensorSample, ValveCommand};
 use stewart_rig::supervisor::{SafetyConfig, Supervisor};
 
@@ -264,7 +264,7 @@ impl Rig for SimulatedRig {
     fn write(&mut self, command: &ValveCommand) -> Result<(), RigError> {
         each!(self, r => r.write(command))
     }
-    fn wait(&mut self) -> Result<(), RigError> {
+    fn wait(&mut self) -> Result<Tick, RigError> {
         each!(self, r => r.wait())
     }
     fn park(&mut self) -> Result<(), RigError> {
@@ -272,5 +272,8 @@ impl Rig for SimulatedRig {
     }
     fn deactivate(&mut self) -> Result<(), RigError> {
         each!(self, r => r.deactivate())
+    }
+    fn shutdown(&mut self) -> Result<(), RigError> {
+        each!(self, r => r.shutdown())
     }
 }

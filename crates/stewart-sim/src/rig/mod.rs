@@ -13,7 +13,8 @@ pub use truth::{TruthLog, TruthObserver};
 
 use nalgebra::Vector6;
 use stewart_model::geometry::Geometry;
-use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity};
+use stewart_rig::lifecycle::{Call, transition};
+use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity, Tick};
 use stewart_rig::sample::{SensorSample, ValveCommand};
 
 use crate::actuator::Actuators;
@@ -136,15 +137,10 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
         &mut self.plant
     }
 
-    fn expect(&self, call: &'static str, allowed: &[Lifecycle]) -> Result<(), RigError> {
-        if allowed.contains(&self.state) {
-            Ok(())
-        } else {
-            Err(RigError::Lifecycle {
-                call,
-                state: self.state,
-            })
-        }
+    /// The state after `call`, or the lifecycle error (crate `stewart-rig`'s
+    /// table).
+    fn next(&self, call: Call) -> Result<Lifecycle, RigError> {
+        transition(call, self.state)
     }
 }
 
@@ -163,23 +159,18 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
     }
 
     fn configure(&mut self) -> Result<(), RigError> {
-        self.expect("configure", &[Lifecycle::Unconfigured, Lifecycle::Inactive])?;
+        self.state = self.next(Call::Configure)?;
         self.command = Vector6::zeros();
-        self.state = Lifecycle::Inactive;
         Ok(())
     }
 
     fn activate(&mut self) -> Result<(), RigError> {
-        self.expect("activate", &[Lifecycle::Inactive])?;
-        self.state = Lifecycle::Active;
+        self.state = self.next(Call::Activate)?;
         Ok(())
     }
 
     fn read(&mut self) -> Result<SensorSample, RigError> {
-        self.expect(
-            "read",
-            &[Lifecycle::Inactive, Lifecycle::Active, Lifecycle::Parking],
-        )?;
+        self.next(Call::Read)?;
         let truth = self
             .truth_after_wait
             .take()
@@ -202,13 +193,13 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
     }
 
     fn write(&mut self, command: &ValveCommand) -> Result<(), RigError> {
-        self.expect("write", &[Lifecycle::Active, Lifecycle::Parking])?;
+        self.next(Call::Write)?;
         self.command = command.volts;
         Ok(())
     }
 
-    fn wait(&mut self) -> Result<(), RigError> {
-        self.expect("wait", &[Lifecycle::Active, Lifecycle::Parking])?;
+    fn wait(&mut self) -> Result<Tick, RigError> {
+        self.next(Call::Wait)?;
         let input = self.command * self.input_per_volt;
         self.plant.step(&input).map_err(|e| RigError::Hardware {
             message: e.to_string(),
@@ -240,20 +231,27 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
         });
         // A fault injected now changes the plant after this truth was taken.
         self.truth_after_wait = (self.scheduled.len() == pending).then_some(truth);
-        Ok(())
+        // Simulated time waits for the loop: no tick is ever missed.
+        Ok(Tick {
+            time: truth.time,
+            missed: 0,
+        })
     }
 
     fn park(&mut self) -> Result<(), RigError> {
-        self.expect("park", &[Lifecycle::Active])?;
-        self.state = Lifecycle::Parking;
+        self.state = self.next(Call::Park)?;
         Ok(())
     }
 
     fn deactivate(&mut self) -> Result<(), RigError> {
+        // Zero first, whatever the state: it is the one safe output.
         self.command = Vector6::zeros();
-        if matches!(self.state, Lifecycle::Active | Lifecycle::Parking) {
-            self.state = Lifecycle::Inactive;
-        }
+        self.state = self.next(Call::Deactivate)?;
+        Ok(())
+    }
+
+    fn shutdown(&mut self) -> Result<(), RigError> {
+        self.state = self.next(Call::Shutdown)?;
         Ok(())
     }
 }

@@ -17,6 +17,7 @@
 //! | `measured` | `legs[i]` as above from the measured leg lengths, which a real rig reports too; `worst_rms_error_mm` |
 //! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
 //! | `saturation_time_s` | time with any valve command saturated |
+//! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move) |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `hydraulics` | null on the paper model; else `pump_saturated_s` (time at the pump's full flow), `peak_pump_flow_l_min`, `min_supply_pressure_mpa`, `peak_chamber_pressure_mpa` (gauge) |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
@@ -190,6 +191,13 @@ impl Metrics {
             },
             "dof": dof,
             "saturation_time_s": run.saturated_periods as f64 * scenario.period,
+            "loop": {
+                "overruns": report.overruns,
+                "missed_ticks": report.missed_ticks,
+                "retries": report.retries,
+                "worst_period_ms": report.worst_period * 1e3,
+                "parked": report.parked,
+            },
             "peak_flow_demand_l_min": truth.map_or(0.0, |t| t.peak_flow_demand * 60_000.0),
             "hydraulics": hydraulics.map(|h| json!({
                 "pump_saturated_s": h.pump_saturated,

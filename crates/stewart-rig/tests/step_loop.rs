@@ -1,0 +1,140 @@
+//! The step loop against a scripted rig (issue 17): it runs to the duration
+//! on the rig's clock, rides out late periods holding the command and parks
+//! past the limit, parks on a `Park` error, and stops without a parking move
+//! on a `Stop` error; the outputs read zero at the end of every path.
+
+use std::sync::atomic::AtomicBool;
+
+use nalgebra::Vector6;
+use stewart_rig::dummy::DummyRig;
+use stewart_rig::lifecycle::Call;
+use stewart_rig::prelude::*;
+use stewart_rig::supervisor::FaultReason;
+
+/// Asks for full scale, 10 V, on every valve: the supervisor's slew limit
+/// (2 V a period) makes it a ramp 2, 4, 6, ... V.
+struct Constant;
+
+impl Controller for Constant {
+    fn update(&mut self, _sample: &SensorSample, _reference: &Reference) -> ValveCommand {
+        ValveCommand {
+            volts: Vector6::repeat(10.0),
+        }
+    }
+    fn reset(&mut self) {}
+}
+
+fn still(t: f64) -> Reference {
+    Reference {
+        time: t,
+        leg: [
+            Vector6::repeat(0.625),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+        ],
+    }
+}
+
+/// Runs 0.1 s (100 periods) on the dummy as `script` sets it up.
+fn fly(script: impl FnOnce(&mut DummyRig)) -> (RunReport, Supervisor<DummyRig>) {
+    let mut dummy = DummyRig::example();
+    script(&mut dummy);
+    let mut rig = Supervisor::new(dummy, SafetyConfig::default());
+    let report = run(
+        &mut rig,
+        &mut Constant,
+        &still,
+        &LoopConfig::new(0.1),
+        &AtomicBool::new(false),
+        &mut NoObserver,
+    )
+    .unwrap();
+    (report, rig)
+}
+
+/// The last write was zero and the rig is inactive.
+fn assert_zeroed(rig: &Supervisor<DummyRig>) {
+    let dummy = rig.inner();
+    assert_eq!(dummy.written.last(), Some(&ValveCommand::zero()));
+    assert!(dummy.deactivations >= 1);
+    assert_eq!(dummy.state(), Lifecycle::Inactive);
+}
+
+#[test]
+fn the_loop_runs_to_the_duration_on_the_rigs_clock() {
+    let (report, rig) = fly(|_| {});
+    assert_eq!(report.outcome, RunOutcome::Completed);
+    assert_eq!(report.periods, 100);
+    assert_eq!((report.missed_ticks, report.retries), (0, 0));
+    assert_zeroed(&rig);
+    // A tick that missed three periods: the clock still ends the run at
+    // 0.1 s, three periods sooner by count, and three are within tolerance.
+    let (report, rig) = fly(|d| d.late = [0, 0, 0, 0, 3].into());
+    assert_eq!(report.outcome, RunOutcome::Completed);
+    assert_eq!(report.periods, 97);
+    assert_eq!(report.missed_ticks, 3);
+    assert_eq!(rig.inner().calls(Call::Read) - report.parking_periods, 97);
+}
+
+#[test]
+fn a_lost_sample_holds_the_command_and_the_run_goes_on() {
+    let (report, rig) = fly(|d| d.failures = vec![(Call::Read, 2, Severity::Retry)]);
+    assert_eq!(report.outcome, RunOutcome::Completed, "{:?}", report.events);
+    assert_eq!(report.retries, 1);
+    assert_eq!(report.periods, 100);
+    // Period 2 wrote the command the valves already held: the ramp waits.
+    let ramp: Vec<f64> = rig.inner().written[..5]
+        .iter()
+        .map(|c| c.volts[0])
+        .collect();
+    assert_eq!(ramp, [2.0, 4.0, 4.0, 6.0, 8.0]);
+    assert_zeroed(&rig);
+}
+
+#[test]
+fn too_many_late_periods_in_a_row_park() {
+    let lost = (20..24).map(|k| (Call::Read, k, Severity::Retry)).collect();
+    let (report, rig) = fly(|d| d.failures = lost);
+    let RunOutcome::Faulted(f) = &report.outcome else {
+        panic!("{:?}", report.outcome)
+    };
+    assert_eq!(f.reason, FaultReason::LateTooLong { periods: 4 });
+    assert!(report.parked && report.parking_periods > 0);
+    assert_zeroed(&rig);
+    // The same from the clock: one tick that missed four periods.
+    let (report, rig) = fly(|d| d.late = [0, 0, 4].into());
+    assert!(
+        matches!(&report.outcome, RunOutcome::Faulted(f) if f.reason == FaultReason::LateTooLong { periods: 4 })
+    );
+    assert!(report.parked);
+    assert_zeroed(&rig);
+}
+
+#[test]
+fn a_park_error_parks() {
+    let (report, rig) = fly(|d| d.failures = vec![(Call::Write, 30, Severity::Park)]);
+    let RunOutcome::Faulted(f) = &report.outcome else {
+        panic!("{:?}", report.outcome)
+    };
+    assert!(matches!(f.reason, FaultReason::Rig(_)), "{f}");
+    assert!(report.parked && report.parking_periods > 0);
+    assert_eq!(rig.inner().calls(Call::Park), 1);
+    assert_zeroed(&rig);
+}
+
+#[test]
+fn a_stop_error_zeroes_the_outputs_without_a_parking_move() {
+    let (report, rig) = fly(|d| d.failures = vec![(Call::Wait, 30, Severity::Stop)]);
+    let RunOutcome::Faulted(f) = &report.outcome else {
+        panic!("{:?}", report.outcome)
+    };
+    assert!(matches!(f.reason, FaultReason::RigStopped(_)), "{f}");
+    assert!(!report.parked);
+    assert_eq!(report.parking_periods, 0);
+    assert_eq!(rig.inner().calls(Call::Park), 0);
+    // Thirty-one commands, then zero: nothing in between.
+    assert_eq!(rig.inner().written.len(), 32);
+    assert_zeroed(&rig);
+}
