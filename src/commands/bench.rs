@@ -90,6 +90,7 @@ fn recording_overhead() -> Result<f64> {
             let mut hooks = RunHooks {
                 observer: None,
                 recording: with,
+                realtime: false,
             };
             run_scenario(&scenario, &dir.join("out"), &stop, &mut hooks)?;
             times.push(start.elapsed().as_secs_f64());

@@ -23,6 +23,12 @@ pub struct Args {
     /// `out/<scenario name>`.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Pace the run to the wall clock (absolute deadlines on the monotonic
+    /// clock), as the real rig runs; the period jitter goes into the
+    /// metrics (`loop.jitter_us`) and a run that falls behind for more than
+    /// three periods in a row parks.
+    #[arg(long)]
+    pub realtime: bool,
     /// Rerun recording.
     #[command(flatten)]
     pub rerun: RerunArgs,
@@ -47,6 +53,7 @@ pub fn run(args: &Args) -> Result<ExitCode> {
     let mut hooks = RunHooks {
         observer: Some(&mut progress),
         recording: recording.as_ref(),
+        realtime: args.realtime,
     };
     let metrics = run_scenario(&scenario, &out, &stop, &mut hooks);
     progress.finish();

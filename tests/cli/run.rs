@@ -248,3 +248,35 @@ fn every_shipped_scenario_passes() {
         );
     }
 }
+
+/// Issue 17: `--realtime` paces the run to the wall clock and reports the
+/// period jitter; an unpaced run reports none. Whether every period made
+/// its deadline depends on the machine's load, so only what holds either
+/// way is asserted: no served period starts before its deadline.
+#[test]
+fn realtime_runs_no_faster_than_the_clock_and_report_their_jitter() {
+    let dir = temp_dir("run_realtime");
+    let scenario = write_scenario(
+        &dir,
+        "short",
+        &SHORT_SINE.replace("duration_s = 3.0", "duration_s = 0.5"),
+    );
+    let metrics = |out: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap()
+    };
+    let (paced, free) = (dir.join("paced"), dir.join("free"));
+    let s = scenario.to_str().unwrap();
+    stewart(&["run", s, "--realtime", "--out", paced.to_str().unwrap()]);
+    stewart(&["run", s, "--out", free.to_str().unwrap()]);
+    let m = metrics(&paced);
+    assert_eq!(m["loop"]["realtime"], true);
+    let wall = m["wall_time_s"].as_f64().unwrap();
+    let simulated = m["simulated_s"].as_f64().unwrap();
+    assert!(wall >= simulated - 1e-3, "{wall} s wall for {simulated} s");
+    let j = &m["loop"]["jitter_us"];
+    let (p50, p99, max) = (j["p50"].as_f64(), j["p99"].as_f64(), j["max"].as_f64());
+    assert!(p50 <= p99 && p99 <= max && p50 >= Some(0.0), "{j}");
+    let m = metrics(&free);
+    assert_eq!(m["loop"]["realtime"], false);
+    assert!(m["loop"]["jitter_us"].is_null());
+}

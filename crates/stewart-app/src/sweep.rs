@@ -148,6 +148,7 @@ pub fn run_all(
             let mut hooks = RunHooks {
                 observer: None,
                 recording: recording.as_ref(),
+                realtime: false,
             };
             let dir = out.join(format!("run-{:04}", run.index));
             let m = run_scenario(&run.scenario, &dir, &stop, &mut hooks)?;

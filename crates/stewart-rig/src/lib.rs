@@ -1,7 +1,8 @@
 //! The bench's hardware boundary: the [`Rig`](rig::Rig) trait that simulated
 //! plants and real valve cards implement, the [`Controller`](controller::Controller)
-//! trait, the one [step loop](step_loop) every run uses, and the
-//! [safety supervisor](supervisor) that wraps any rig.
+//! trait, the one [step loop](step_loop) every run uses, the
+//! [safety supervisor](supervisor) that wraps any rig, its
+//! [lifecycle](lifecycle) as data, and the wall-clock [pacer](pacer).
 //!
 //! Plain data crosses the boundaries: a [`SensorSample`](sample::SensorSample)
 //! in, a [`ValveCommand`](sample::ValveCommand) out. Nothing here knows about a
@@ -11,6 +12,7 @@
 pub mod controller;
 pub mod dummy;
 pub mod lifecycle;
+pub mod pacer;
 pub mod rig;
 pub mod sample;
 pub mod step_loop;

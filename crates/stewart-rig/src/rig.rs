@@ -161,3 +161,38 @@ pub trait Rig {
     /// [`RigError::Lifecycle`] from another state (deactivate first).
     fn shutdown(&mut self) -> Result<(), RigError>;
 }
+
+/// A borrowed rig is a rig: the caller keeps it, to read what it recorded
+/// (a pacer's jitter, a simulation's truth) after the loop.
+impl<R: Rig + ?Sized> Rig for &mut R {
+    fn info(&self) -> RigInfo {
+        (**self).info()
+    }
+    fn state(&self) -> Lifecycle {
+        (**self).state()
+    }
+    fn configure(&mut self) -> Result<(), RigError> {
+        (**self).configure()
+    }
+    fn activate(&mut self) -> Result<(), RigError> {
+        (**self).activate()
+    }
+    fn read(&mut self) -> Result<SensorSample, RigError> {
+        (**self).read()
+    }
+    fn write(&mut self, command: &ValveCommand) -> Result<(), RigError> {
+        (**self).write(command)
+    }
+    fn wait(&mut self) -> Result<Tick, RigError> {
+        (**self).wait()
+    }
+    fn park(&mut self) -> Result<(), RigError> {
+        (**self).park()
+    }
+    fn deactivate(&mut self) -> Result<(), RigError> {
+        (**self).deactivate()
+    }
+    fn shutdown(&mut self) -> Result<(), RigError> {
+        (**self).shutdown()
+    }
+}

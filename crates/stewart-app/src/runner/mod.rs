@@ -18,6 +18,7 @@ use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use stewart_rig::pacer::Paced;
 use stewart_rig::prelude::*;
 use stewart_rig::step_loop;
 
@@ -33,13 +34,31 @@ pub use simulated::{rig_builder, simulated_rig};
 /// short enough to catch a hung controller.
 const SIMULATION_DEADLINE: f64 = 1.0;
 
-/// What a caller adds to a run. Both default to none.
+/// What a caller adds to a run. All default to none.
 #[derive(Default)]
 pub struct RunHooks<'a> {
     /// Sees every period after the built-in metrics (a progress display).
     pub observer: Option<&'a mut dyn Observer>,
     /// Records the run for Rerun (needs the crate's `rerun` feature).
     pub recording: Option<&'a RecordingOptions>,
+    /// Paces the simulated rig to the wall clock ([`Paced`]), with the
+    /// period as the loop's deadline and the jitter in the metrics.
+    pub realtime: bool,
+}
+
+/// The step loop's settings for `scenario`: on simulated time a generous
+/// deadline, so a busy CI machine's scheduling is no fault and only a hung
+/// or runaway controller trips it; paced to the wall clock (and on the real
+/// rig) the period.
+pub fn loop_config(scenario: &Scenario, realtime: bool) -> LoopConfig {
+    LoopConfig {
+        deadline: Some(if realtime {
+            scenario.period
+        } else {
+            SIMULATION_DEADLINE.max(scenario.period)
+        }),
+        ..LoopConfig::new(scenario.duration)
+    }
 }
 
 /// What [`run_rig`] returns: the loop's report and the measured figures.
@@ -62,12 +81,14 @@ impl RigRun {
             report: &self.report,
             saturated_periods: self.saturated_periods,
             wall_time: self.wall_time,
+            jitter: None,
         }
     }
 }
 
-/// Runs `controller` on `rig` along `scenario`'s trajectory for its
-/// duration, behind the safety supervisor, then parks; `stop` ends it early.
+/// Runs `controller` on `rig` along `scenario`'s trajectory for
+/// `config.duration` on the rig's clock, behind the safety supervisor, then
+/// parks and shuts the rig down; `stop` ends it early.
 ///
 /// # Errors
 /// When the rig cannot be configured, activated or deactivated; faults
@@ -76,20 +97,13 @@ pub fn run_rig<R: Rig>(
     scenario: &Scenario,
     rig: R,
     controller: &mut dyn Controller,
+    config: &LoopConfig,
     stop: &AtomicBool,
     observer: Option<&mut dyn Observer>,
 ) -> Result<RigRun> {
     let mut rig = Supervisor::new(rig, SafetyConfig::default());
     let g = &scenario.geometry;
     let reference = |t: f64| scenario.trajectory.reference(g, t);
-    // Simulated time waits for the controller, so wall-clock jitter of a
-    // busy machine is no fault here: the deadline catches a hung or runaway
-    // controller instead. On the real rig the deadline is the period.
-    let config = LoopConfig {
-        duration: scenario.duration,
-        deadline: Some(SIMULATION_DEADLINE.max(scenario.period)),
-        ..LoopConfig::new(scenario.duration)
-    };
     let mut tracking = TrackingMetrics::new(scenario.criteria.window_start);
     let mut chain = Chain {
         first: Some(&mut tracking),
@@ -100,7 +114,7 @@ pub fn run_rig<R: Rig>(
         &mut rig,
         &mut BoxedController(controller),
         &reference,
-        &config,
+        config,
         stop,
         &mut chain,
     )?;
@@ -159,14 +173,33 @@ pub fn run_scenario_with(
             .as_mut()
             .map(|o| &mut **o as &mut dyn Observer),
     };
-    let run = run_rig(scenario, rig, controller, stop, Some(&mut chain));
+    let config = loop_config(scenario, hooks.realtime);
+    let mut jitter = None;
+    let run = if hooks.realtime {
+        let mut paced = Paced::new(rig);
+        let run = run_rig(
+            scenario,
+            &mut paced,
+            controller,
+            &config,
+            stop,
+            Some(&mut chain),
+        );
+        jitter = paced.jitter();
+        run
+    } else {
+        run_rig(scenario, rig, controller, &config, stop, Some(&mut chain))
+    };
     // However the loop ended, what was recorded is flushed first.
     recording.finish()?;
     series.borrow_mut().finish()?;
     let run = run?;
     let metrics = Metrics::assemble(
         scenario,
-        &run.figures(),
+        &LoopFigures {
+            jitter,
+            ..run.figures()
+        },
         &run.tracking,
         Some(&truth.borrow()),
     );

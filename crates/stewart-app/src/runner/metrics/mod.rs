@@ -17,7 +17,7 @@
 //! | `measured` | `legs[i]` as above from the measured leg lengths, which a real rig reports too; `worst_rms_error_mm` |
 //! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
 //! | `saturation_time_s` | time with any valve command saturated |
-//! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move) |
+//! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move), `realtime`, `jitter_us` (`p50`, `p99`, `max` of each period's start against its wall-clock deadline [µs], on a `--realtime` run; else null) |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `hydraulics` | null on the paper model; else `pump_saturated_s` (time at the pump's full flow), `peak_pump_flow_l_min`, `min_supply_pressure_mpa`, `peak_chamber_pressure_mpa` (gauge) |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
@@ -33,6 +33,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use serde_json::json;
+use stewart_rig::pacer::Jitter;
 use stewart_rig::step_loop::{RunOutcome, RunReport};
 
 use crate::scenario::Scenario;
@@ -59,6 +60,8 @@ pub struct LoopFigures<'a> {
     pub saturated_periods: usize,
     /// Wall-clock time of the run [s].
     pub wall_time: f64,
+    /// Period jitter, where the run was paced to the wall clock.
+    pub jitter: Option<Jitter>,
 }
 
 fn legs_json(legs: &[Stats; 6]) -> Vec<serde_json::Value> {
@@ -197,6 +200,12 @@ impl Metrics {
                 "retries": report.retries,
                 "worst_period_ms": report.worst_period * 1e3,
                 "parked": report.parked,
+                "realtime": run.jitter.is_some(),
+                "jitter_us": run.jitter.map(|j| json!({
+                    "p50": j.p50 * 1e6,
+                    "p99": j.p99 * 1e6,
+                    "max": j.max * 1e6,
+                })),
             },
             "peak_flow_demand_l_min": truth.map_or(0.0, |t| t.peak_flow_demand * 60_000.0),
             "hydraulics": hydraulics.map(|h| json!({
