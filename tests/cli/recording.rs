@@ -114,8 +114,19 @@ fn record(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, PathBuf, Cont
 
 #[test]
 fn a_saved_recording_has_the_scene_the_series_and_the_layout() {
-    let (code, _, c) = record("save", &short_sine(), &["--rerun-rate", "50"]);
+    let (code, out, c) = record("save", &short_sine(), &["--rerun-rate", "50"]);
     assert_eq!(code, Some(0));
+    // Both sides went through their queues (issue 17), every period of the
+    // run and of the parking move, each record passed on or counted as
+    // dropped (a starved recorder thread may drop; the loop never waits).
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let count = |key: &str| m["recording"][key].as_u64().unwrap();
+    assert!(
+        count("records") + count("dropped") >= 2 * 2000,
+        "{}",
+        m["recording"]
+    );
     assert!(c.blueprint, "the default layout travels with the file");
     // sim_time, and the SDK's own wall-clock `log_time`.
     assert!(c.timelines.contains("sim_time"), "{:?}", c.timelines);

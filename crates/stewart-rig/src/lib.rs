@@ -12,6 +12,7 @@
 pub mod controller;
 pub mod dummy;
 pub mod lifecycle;
+pub mod offload;
 pub mod pacer;
 pub mod rig;
 pub mod sample;

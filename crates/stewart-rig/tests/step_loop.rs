@@ -138,3 +138,41 @@ fn a_stop_error_zeroes_the_outputs_without_a_parking_move() {
     assert_eq!(rig.inner().written.len(), 32);
     assert_zeroed(&rig);
 }
+
+#[test]
+fn a_slow_observer_off_the_loop_thread_does_not_hold_the_loop_up() {
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicUsize;
+    use stewart_rig::offload::Offloaded;
+    let applied = Arc::new(AtomicUsize::new(0));
+    let count = applied.clone();
+    let mut slow = Offloaded::spawn(16, Some(60.0), move |_record| {
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        count.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    });
+    let mut rig = Supervisor::new(DummyRig::example(), SafetyConfig::default());
+    let started = std::time::Instant::now();
+    let report = run(
+        &mut rig,
+        &mut Constant,
+        &still,
+        &LoopConfig::new(0.1),
+        &AtomicBool::new(false),
+        &mut slow,
+    )
+    .unwrap();
+    let took = started.elapsed().as_secs_f64();
+    // 100 periods and the parking move's 30 000: inline, 10 ms a record
+    // would take over five minutes.
+    let calls = report.periods + report.parking_periods;
+    assert!(calls > 30_000, "{calls}");
+    assert!(took < 2.0, "the loop took {took:.2} s");
+    let stats = slow.finish();
+    assert_eq!(stats.sent + stats.dropped, calls);
+    assert!(stats.sent >= 16 && stats.dropped > 29_000, "{stats:?}");
+    assert_eq!(
+        applied.load(std::sync::atomic::Ordering::SeqCst),
+        stats.sent
+    );
+    assert_zeroed(&rig);
+}

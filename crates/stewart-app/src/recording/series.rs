@@ -3,8 +3,7 @@
 //! true parameters) and the control side (references, errors, commands,
 //! controller signals, supervisor events).
 
-use std::cell::RefCell;
-use std::rc::Rc;
+use std::sync::{Arc, Mutex};
 
 use anyhow::Result;
 use nalgebra::Vector6;
@@ -12,6 +11,7 @@ use rerun::RecordingStream;
 use stewart_control::trajectory::Trajectory;
 use stewart_model::dynamics::{InertialParameters, PARAMETER_COUNT, Theta};
 use stewart_model::geometry::Geometry;
+use stewart_rig::offload::Record;
 use stewart_rig::prelude::*;
 use stewart_sim::plant::PlantTruth;
 use stewart_sim::rig::TruthObserver;
@@ -20,12 +20,14 @@ use super::TIMELINE;
 use super::scene::Scene;
 
 /// The first logging error, kept for the runner to report after the run
-/// (the hooks that log cannot return one).
-pub type FirstError = Rc<RefCell<Option<String>>>;
+/// (the recorders log on threads of their own and cannot return one).
+pub type FirstError = Arc<Mutex<Option<String>>>;
 
 fn keep(first: &FirstError, result: Result<()>) {
-    if let Err(e) = result {
-        first.borrow_mut().get_or_insert_with(|| format!("{e:#}"));
+    if let Err(e) = result
+        && let Ok(mut slot) = first.lock()
+    {
+        slot.get_or_insert_with(|| format!("{e:#}"));
     }
 }
 
@@ -182,7 +184,8 @@ impl TruthObserver for TruthRecorder {
     }
 }
 
-/// The control side: an [`Observer`] of the step loop.
+/// The control side: the step loop's calls as [`Record`]s, on the
+/// recorder's thread.
 pub struct ControlRecorder {
     stream: RecordingStream,
     decimator: Decimator,
@@ -222,7 +225,7 @@ impl ControlRecorder {
         sample: &SensorSample,
         reference: &Reference,
         command: &ValveCommand,
-        controller: &dyn Controller,
+        signals: Option<&Signals>,
     ) -> Result<()> {
         let s = &self.stream;
         s.set_duration_secs(TIMELINE, sample.time);
@@ -231,7 +234,7 @@ impl ControlRecorder {
         six(s, "legs/command", &command.volts)?;
         let mut stiffness = Vec::new();
         let mut theta = Vec::new();
-        for (name, value) in controller.signals().values {
+        for (name, value) in signals.map_or(&[][..], |s| &s.values[..]).iter().cloned() {
             if name.ends_with("stiffness_estimate_n_per_m") {
                 stiffness.push(value);
             } else if name.starts_with("theta_estimate/") {
@@ -253,21 +256,27 @@ impl ControlRecorder {
     }
 }
 
-impl Observer for ControlRecorder {
-    fn on_period(
-        &mut self,
-        sample: &SensorSample,
-        reference: &Reference,
-        command: &ValveCommand,
-        controller: &dyn Controller,
-    ) {
-        if self.decimator.due(sample.time) {
-            let result = self.log_period(sample, reference, command, controller);
-            keep(&self.errors, result);
+impl ControlRecorder {
+    /// Logs `record` where it is due.
+    pub fn record(&mut self, record: Record) {
+        match record {
+            Record::Period {
+                sample,
+                reference,
+                command,
+                signals,
+            } => {
+                if self.decimator.due(sample.time) {
+                    let result = self.log_period(&sample, &reference, &command, signals.as_ref());
+                    keep(&self.errors, result);
+                }
+            }
+            Record::Parking { sample, command } => self.parking(&sample, &command),
+            Record::Event(event) => self.event(&event),
         }
     }
 
-    fn on_parking(&mut self, sample: &SensorSample, command: &ValveCommand) {
+    fn parking(&mut self, sample: &SensorSample, command: &ValveCommand) {
         let s = &self.stream;
         if !std::mem::replace(&mut self.parked, true) {
             s.set_duration_secs(TIMELINE, sample.time);
@@ -285,7 +294,7 @@ impl Observer for ControlRecorder {
         }
     }
 
-    fn on_event(&mut self, event: &SafetyEvent) {
+    fn event(&self, event: &SafetyEvent) {
         let s = &self.stream;
         s.set_duration_secs(TIMELINE, event.time);
         let result = s

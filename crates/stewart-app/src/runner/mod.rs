@@ -82,6 +82,7 @@ impl RigRun {
             saturated_periods: self.saturated_periods,
             wall_time: self.wall_time,
             jitter: None,
+            recorded: None,
         }
     }
 }
@@ -191,13 +192,14 @@ pub fn run_scenario_with(
         run_rig(scenario, rig, controller, &config, stop, Some(&mut chain))
     };
     // However the loop ended, what was recorded is flushed first.
-    recording.finish()?;
+    let recorded = recording.finish()?;
     series.borrow_mut().finish()?;
     let run = run?;
     let metrics = Metrics::assemble(
         scenario,
         &LoopFigures {
             jitter,
+            recorded,
             ..run.figures()
         },
         &run.tracking,

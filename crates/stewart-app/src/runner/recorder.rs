@@ -1,14 +1,48 @@
 //! The Rerun recording of a run, where the crate is built with it: the
-//! truth side observes the simulated rig, the control side the loop.
+//! truth side observes the simulated rig, the control side the loop, each
+//! through a bounded queue to a thread of its own.
+
+#[cfg(feature = "rerun")]
+use std::cell::RefCell;
+#[cfg(feature = "rerun")]
+use std::rc::Rc;
 
 use anyhow::Result;
+use stewart_rig::offload::QueueStats;
+#[cfg(feature = "rerun")]
+use stewart_rig::offload::{Offloaded, Queue};
 use stewart_rig::prelude::*;
+#[cfg(feature = "rerun")]
+use stewart_sim::plant::PlantTruth;
 use stewart_sim::rig::SimulatedRig;
+#[cfg(feature = "rerun")]
+use stewart_sim::rig::TruthObserver;
 
 use crate::recording::RecordingOptions;
 use crate::scenario::Scenario;
 
-/// A run's recording, or none.
+/// Records each queue holds before it drops: four seconds of a 1 kHz loop.
+#[cfg(feature = "rerun")]
+const QUEUE_CAPACITY: usize = 4096;
+
+/// The truth side's queue, shared by the rig's observer and the recording.
+#[cfg(feature = "rerun")]
+type TruthQueue = Rc<RefCell<Queue<(PlantTruth, Lifecycle)>>>;
+
+/// Hands the rig's truth to the recorder's queue.
+#[cfg(feature = "rerun")]
+struct QueuedTruth(TruthQueue);
+
+#[cfg(feature = "rerun")]
+impl TruthObserver for QueuedTruth {
+    fn on_truth(&mut self, truth: &PlantTruth, phase: Lifecycle) {
+        self.0.borrow_mut().push((*truth, phase));
+    }
+}
+
+/// A run's recording, or none. Both sides log on threads of their own,
+/// fed through bounded queues: a slow disk or viewer drops records (counted)
+/// rather than stall the loop.
 #[cfg(feature = "rerun")]
 pub(super) struct Recording {
     open: Option<Open>,
@@ -17,7 +51,8 @@ pub(super) struct Recording {
 #[cfg(feature = "rerun")]
 struct Open {
     stream: rerun::RecordingStream,
-    control: crate::recording::ControlRecorder,
+    control: Offloaded,
+    truth: TruthQueue,
     errors: crate::recording::FirstError,
     path: Option<std::path::PathBuf>,
 }
@@ -40,7 +75,7 @@ impl Recording {
         };
         let stream = recording::open(&options.target, &scenario.name)?;
         let errors = FirstError::default();
-        let truth = TruthRecorder::new(
+        let mut truth_recorder = TruthRecorder::new(
             &stream,
             &scenario.urdf,
             &scenario.geometry,
@@ -48,8 +83,15 @@ impl Recording {
             options.rate,
             errors.clone(),
         )?;
-        rig.observe_truth(Box::new(truth));
-        let control = ControlRecorder::new(&stream, options.rate, errors.clone())?;
+        let truth = Rc::new(RefCell::new(Queue::spawn(
+            QUEUE_CAPACITY,
+            move |(t, phase): (PlantTruth, Lifecycle)| truth_recorder.on_truth(&t, phase),
+        )));
+        rig.observe_truth(Box::new(QueuedTruth(truth.clone())));
+        let mut control_recorder = ControlRecorder::new(&stream, options.rate, errors.clone())?;
+        let control = Offloaded::spawn(QUEUE_CAPACITY, Some(options.rate), move |r| {
+            control_recorder.record(r)
+        });
         let path = match &options.target {
             RerunTarget::Save(p) => Some(p.clone()),
             _ => None,
@@ -58,6 +100,7 @@ impl Recording {
             open: Some(Open {
                 stream,
                 control,
+                truth,
                 errors,
                 path,
             }),
@@ -71,19 +114,25 @@ impl Recording {
             .map(|o| &mut o.control as &mut dyn Observer)
     }
 
-    /// Flushes what was recorded and reports the first logging error.
+    /// Waits for both sides to log what they queued, flushes, and reports
+    /// the first logging error; returns what the queues passed and dropped.
     ///
     /// # Errors
     /// When the sink cannot be flushed or logging failed during the run.
-    pub fn finish(&mut self) -> Result<()> {
-        let Some(open) = &self.open else {
-            return Ok(());
+    pub fn finish(&mut self) -> Result<Option<QueueStats>> {
+        let Some(open) = &mut self.open else {
+            return Ok(None);
         };
+        let control = open.control.finish();
+        let truth = open.truth.borrow_mut().finish();
         crate::recording::finish(&open.stream, open.path.as_deref())?;
-        if let Some(e) = open.errors.borrow().as_ref() {
+        if let Some(e) = open.errors.lock().ok().and_then(|e| e.clone()) {
             anyhow::bail!("recording: {e}");
         }
-        Ok(())
+        Ok(Some(QueueStats {
+            sent: control.sent + truth.sent,
+            dropped: control.dropped + truth.dropped,
+        }))
     }
 }
 
@@ -118,7 +167,7 @@ impl Recording {
     ///
     /// # Errors
     /// Never.
-    pub fn finish(&mut self) -> Result<()> {
-        Ok(())
+    pub fn finish(&mut self) -> Result<Option<QueueStats>> {
+        Ok(None)
     }
 }

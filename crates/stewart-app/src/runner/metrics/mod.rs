@@ -15,6 +15,7 @@
 //! | `window_start_s` | start of the window the error figures cover |
 //! | `legs[i]` | `leg`, `rms_error_mm`, `max_error_mm`, `final_error_mm`: true leg length against the reference (on a rig without truth, the measured one) |
 //! | `measured` | `legs[i]` as above from the measured leg lengths, which a real rig reports too; `worst_rms_error_mm` |
+//! | `recording` | null without a recording; else `records` handed to the recorder threads and `dropped` because their queues were full |
 //! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
 //! | `saturation_time_s` | time with any valve command saturated |
 //! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move), `realtime`, `jitter_us` (`p50`, `p99`, `max` of each period's start against its wall-clock deadline [µs], on a `--realtime` run; else null) |
@@ -33,6 +34,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use serde_json::json;
+use stewart_rig::offload::QueueStats;
 use stewart_rig::pacer::Jitter;
 use stewart_rig::step_loop::{RunOutcome, RunReport};
 
@@ -62,6 +64,8 @@ pub struct LoopFigures<'a> {
     pub wall_time: f64,
     /// Period jitter, where the run was paced to the wall clock.
     pub jitter: Option<Jitter>,
+    /// What the recording's queues passed on and dropped, where recorded.
+    pub recorded: Option<QueueStats>,
 }
 
 fn legs_json(legs: &[Stats; 6]) -> Vec<serde_json::Value> {
@@ -192,6 +196,7 @@ impl Metrics {
                 "legs": legs_json(&tracking.legs),
                 "worst_rms_error_mm": worst(&tracking.legs, Stats::rms) * 1e3,
             },
+            "recording": run.recorded.map(|q| json!({"records": q.sent, "dropped": q.dropped})),
             "dof": dof,
             "saturation_time_s": run.saturated_periods as f64 * scenario.period,
             "loop": {
