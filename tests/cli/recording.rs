@@ -116,14 +116,16 @@ fn record(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, PathBuf, Cont
 fn a_saved_recording_has_the_scene_the_series_and_the_layout() {
     let (code, out, c) = record("save", &short_sine(), &["--rerun-rate", "50"]);
     assert_eq!(code, Some(0));
-    // Both sides went through their queues (issue 17), every period of the
-    // run and of the parking move, each record passed on or counted as
-    // dropped (a starved recorder thread may drop; the loop never waits).
+    // Both sides went through their queues (issue 17) at the 50 Hz asked:
+    // 2 s of run and 30 s of parking, 1601 slots a side, each record passed
+    // on or counted as dropped (a starved recorder thread may drop; the
+    // loop never waits).
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     let count = |key: &str| m["recording"][key].as_u64().unwrap();
-    assert!(
-        count("records") + count("dropped") >= 2 * 2000,
+    assert_eq!(
+        count("records") + count("dropped"),
+        2 * 1601,
         "{}",
         m["recording"]
     );

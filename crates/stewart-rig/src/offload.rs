@@ -79,6 +79,39 @@ impl<T: Send + 'static> Drop for Queue<T> {
     }
 }
 
+/// Passes at most one instant per `1/rate` of the rig's clock: the recorder
+/// decimates with it, and the loop side with the same one, so that only
+/// what will be logged crosses the queue.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Decimator {
+    interval: f64,
+    next: f64,
+}
+
+impl Decimator {
+    /// At `rate` [Hz] of the rig's clock.
+    pub fn new(rate: f64) -> Self {
+        Self {
+            interval: 1.0 / rate,
+            next: 0.0,
+        }
+    }
+
+    /// Whether `time` [s] is due, and if so the next slot.
+    pub fn due(&mut self, time: f64) -> bool {
+        // Half a microsecond of slack absorbs the rounding of summed
+        // periods, both in the test and in the next slot's index (without it
+        // 1.8999999 s falls in slot 113 and 1.901 s is logged again).
+        let slack = 5e-7;
+        if time + slack >= self.next {
+            self.next = ((time + slack) / self.interval).floor() * self.interval + self.interval;
+            true
+        } else {
+            false
+        }
+    }
+}
+
 /// One call of the step loop, as data.
 // Nearly every record is a period: boxing it would allocate every period.
 #[allow(clippy::large_enum_variant)]
@@ -107,29 +140,34 @@ pub enum Record {
     Event(SafetyEvent),
 }
 
-/// An [`Observer`] of the loop that sends each call as a [`Record`] to a
-/// queue. The controller's signals are taken on the loop thread (the
-/// controller lives there), at most `signal_rate` times per second of the
-/// rig's clock.
+/// An [`Observer`] of the loop that sends its calls as [`Record`]s to a
+/// queue: events always, periods and parking periods at most `rate` times
+/// per second of the rig's clock (every one when `None`), a period with the
+/// controller's signals, taken on the loop thread where the controller
+/// lives. Decimating here keeps the queue, and the wake-ups of its thread,
+/// to what the sink will use.
 pub struct Offloaded {
     queue: Queue<Record>,
-    signal_interval: Option<f64>,
-    next_signals: f64,
+    decimator: Option<Decimator>,
 }
 
 impl Offloaded {
-    /// Records to `sink` on its own thread through a queue of `capacity`;
-    /// signals at `signal_rate` [Hz] (none when `None`).
+    /// Records to `sink` on its own thread through a queue of `capacity`,
+    /// periods at `rate` [Hz] with the controller's signals, or every period
+    /// without them when `None`.
     pub fn spawn(
         capacity: usize,
-        signal_rate: Option<f64>,
+        rate: Option<f64>,
         sink: impl FnMut(Record) + Send + 'static,
     ) -> Self {
         Self {
             queue: Queue::spawn(capacity, sink),
-            signal_interval: signal_rate.map(|r| 1.0 / r),
-            next_signals: 0.0,
+            decimator: rate.map(Decimator::new),
         }
+    }
+
+    fn due(&mut self, time: f64) -> bool {
+        self.decimator.as_mut().is_none_or(|d| d.due(time))
     }
 
     /// Closes the queue and waits for the sink to apply what was queued.
@@ -151,13 +189,10 @@ impl Observer for Offloaded {
         command: &ValveCommand,
         controller: &dyn Controller,
     ) {
-        let signals = self.signal_interval.and_then(|interval| {
-            // Half a microsecond of slack absorbs the summed periods' rounding.
-            (sample.time + 5e-7 >= self.next_signals).then(|| {
-                self.next_signals = ((sample.time + 5e-7) / interval).floor() * interval + interval;
-                controller.signals()
-            })
-        });
+        if !self.due(sample.time) {
+            return;
+        }
+        let signals = self.decimator.is_some().then(|| controller.signals());
         self.queue.push(Record::Period {
             sample: *sample,
             reference: *reference,
@@ -167,6 +202,9 @@ impl Observer for Offloaded {
     }
 
     fn on_parking(&mut self, sample: &SensorSample, command: &ValveCommand) {
+        if !self.due(sample.time) {
+            return;
+        }
         self.queue.push(Record::Parking {
             sample: *sample,
             command: *command,
@@ -183,6 +221,24 @@ mod tests {
     use std::sync::{Arc, Mutex};
 
     use super::*;
+
+    #[test]
+    fn the_decimator_passes_once_per_interval_of_simulated_time() {
+        // 30 s of 1 kHz periods, the times summed as the plant sums them
+        // (rounding drifts by ~1e-11 s): 60 Hz gives exactly one sample per
+        // 1/60 s slot, 1800 in all, never two in a row.
+        let mut d = Decimator::new(60.0);
+        let mut time = 0.0;
+        let mut due = Vec::new();
+        for _ in 0..30_000 {
+            if d.due(time) {
+                due.push(time);
+            }
+            time += 1e-3;
+        }
+        assert_eq!(due.len(), 1800);
+        assert!(due.windows(2).all(|w| w[1] - w[0] > 0.0155));
+    }
 
     #[test]
     fn a_full_queue_drops_and_counts_and_the_rest_arrives_in_order() {

@@ -146,7 +146,7 @@ fn a_slow_observer_off_the_loop_thread_does_not_hold_the_loop_up() {
     use stewart_rig::offload::Offloaded;
     let applied = Arc::new(AtomicUsize::new(0));
     let count = applied.clone();
-    let mut slow = Offloaded::spawn(16, Some(60.0), move |_record| {
+    let mut slow = Offloaded::spawn(16, None, move |_record| {
         std::thread::sleep(std::time::Duration::from_millis(10));
         count.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
     });

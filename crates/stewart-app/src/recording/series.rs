@@ -11,7 +11,7 @@ use rerun::RecordingStream;
 use stewart_control::trajectory::Trajectory;
 use stewart_model::dynamics::{InertialParameters, PARAMETER_COUNT, Theta};
 use stewart_model::geometry::Geometry;
-use stewart_rig::offload::Record;
+use stewart_rig::offload::{Decimator, Record};
 use stewart_rig::prelude::*;
 use stewart_sim::plant::PlantTruth;
 use stewart_sim::rig::TruthObserver;
@@ -28,35 +28,6 @@ fn keep(first: &FirstError, result: Result<()>) {
         && let Ok(mut slot) = first.lock()
     {
         slot.get_or_insert_with(|| format!("{e:#}"));
-    }
-}
-
-/// Logs at most once per `1/rate` of simulated time.
-#[derive(Debug, Clone, Copy)]
-struct Decimator {
-    interval: f64,
-    next: f64,
-}
-
-impl Decimator {
-    fn new(rate: f64) -> Self {
-        Self {
-            interval: 1.0 / rate,
-            next: 0.0,
-        }
-    }
-
-    fn due(&mut self, time: f64) -> bool {
-        // Half a microsecond of slack absorbs the rounding of summed
-        // periods, both in the test and in the next slot's index (without it
-        // 1.8999999 s falls in slot 113 and 1.901 s is logged again).
-        let slack = 5e-7;
-        if time + slack >= self.next {
-            self.next = ((time + slack) / self.interval).floor() * self.interval + self.interval;
-            true
-        } else {
-            false
-        }
     }
 }
 
@@ -304,28 +275,5 @@ impl ControlRecorder {
             )
             .map_err(Into::into);
         keep(&self.errors, result);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn decimator_logs_once_per_interval_of_simulated_time() {
-        // 30 s of 1 kHz periods, the times summed as the plant sums them
-        // (rounding drifts by ~1e-11 s): 60 Hz gives exactly one sample per
-        // 1/60 s slot, 1800 in all, never two in a row.
-        let mut d = Decimator::new(60.0);
-        let mut time = 0.0;
-        let mut due = Vec::new();
-        for _ in 0..30_000 {
-            if d.due(time) {
-                due.push(time);
-            }
-            time += 1e-3;
-        }
-        assert_eq!(due.len(), 1800);
-        assert!(due.windows(2).all(|w| w[1] - w[0] > 0.0155));
     }
 }

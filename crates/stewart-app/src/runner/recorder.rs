@@ -10,7 +10,7 @@ use std::rc::Rc;
 use anyhow::Result;
 use stewart_rig::offload::QueueStats;
 #[cfg(feature = "rerun")]
-use stewart_rig::offload::{Offloaded, Queue};
+use stewart_rig::offload::{Decimator, Offloaded, Queue};
 use stewart_rig::prelude::*;
 #[cfg(feature = "rerun")]
 use stewart_sim::plant::PlantTruth;
@@ -29,14 +29,20 @@ const QUEUE_CAPACITY: usize = 4096;
 #[cfg(feature = "rerun")]
 type TruthQueue = Rc<RefCell<Queue<(PlantTruth, Lifecycle)>>>;
 
-/// Hands the rig's truth to the recorder's queue.
+/// Hands the rig's truth to the recorder's queue at the recording's rate
+/// (the recorder's own decimation, so only what it logs crosses).
 #[cfg(feature = "rerun")]
-struct QueuedTruth(TruthQueue);
+struct QueuedTruth {
+    queue: TruthQueue,
+    decimator: Decimator,
+}
 
 #[cfg(feature = "rerun")]
 impl TruthObserver for QueuedTruth {
     fn on_truth(&mut self, truth: &PlantTruth, phase: Lifecycle) {
-        self.0.borrow_mut().push((*truth, phase));
+        if self.decimator.due(truth.time) {
+            self.queue.borrow_mut().push((*truth, phase));
+        }
     }
 }
 
@@ -87,7 +93,10 @@ impl Recording {
             QUEUE_CAPACITY,
             move |(t, phase): (PlantTruth, Lifecycle)| truth_recorder.on_truth(&t, phase),
         )));
-        rig.observe_truth(Box::new(QueuedTruth(truth.clone())));
+        rig.observe_truth(Box::new(QueuedTruth {
+            queue: truth.clone(),
+            decimator: Decimator::new(options.rate),
+        }));
         let mut control_recorder = ControlRecorder::new(&stream, options.rate, errors.clone())?;
         let control = Offloaded::spawn(QUEUE_CAPACITY, Some(options.rate), move |r| {
             control_recorder.record(r)

@@ -17,9 +17,8 @@ use stewart_rig::lifecycle::{Call, transition};
 use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity, Tick};
 use stewart_rig::sample::{SensorSample, ValveCommand};
 
-use crate::actuator::Actuators;
-use crate::actuator::PaperActuator;
 use crate::actuator::hydraulic::HydraulicFault;
+use crate::actuator::{Actuators, PaperActuator};
 use crate::mechanics::Mechanics;
 use crate::plant::{Plant, PlantTruth};
 use crate::sensors::SensorFault;
