@@ -30,6 +30,7 @@ fn run_writes_versioned_metrics_and_passes() {
     // debug test binary on a busy machine only has to report one.
     assert!(m["real_time_factor"].as_f64().unwrap() > 0.0);
     assert_eq!(m["pass"], true);
+    assert!(!out.join("metrics.json.partial").exists());
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     assert!(csv.starts_with("time_s,leg1_desired_m"));
     assert!(csv.lines().count() > 250, "{} rows", csv.lines().count());
@@ -217,6 +218,51 @@ fn interrupted_run_still_writes_its_metrics_marked_incomplete() {
     assert_eq!(m["complete"], false);
     assert_eq!(m["outcome"], "interrupted");
     assert!(m["simulated_s"].as_f64().unwrap() < 120.0);
+}
+
+/// Issue 20 (output that survives): a run killed outright keeps its time
+/// series up to its last simulated second, every line whole, and writes no
+/// half metrics file.
+#[test]
+fn a_killed_run_keeps_its_time_series_up_to_its_last_second() {
+    let dir = temp_dir("run_killed");
+    let scenario = write_scenario(
+        &dir,
+        "long",
+        &SHORT_SINE.replace("duration_s = 3.0", "duration_s = 120.0"),
+    );
+    let out = dir.join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_stewart"))
+        .args([
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Wait (at most a minute) until three simulated seconds have been
+    // flushed: 300 rows of every 10th period.
+    let series = out.join("timeseries.csv");
+    let lines = || std::fs::read_to_string(&series).map_or(0, |t| t.lines().count());
+    let started = std::time::Instant::now();
+    while lines() < 301 && started.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let text = std::fs::read_to_string(&series).unwrap();
+    assert!(
+        text.lines().count() >= 301,
+        "{} lines",
+        text.lines().count()
+    );
+    // Flushed at whole seconds: the file ends with a whole row.
+    assert!(text.ends_with('\n'));
+    let width = text.lines().next().unwrap().split(',').count();
+    assert!(text.lines().all(|l| l.split(',').count() == width));
+    assert!(!out.join("metrics.json").exists() && !out.join("metrics.json.partial").exists());
 }
 
 /// Every scenario under `scenarios/` passes its own criteria (issue 8).

@@ -226,13 +226,16 @@ impl Metrics {
         Self { json, pass }
     }
 
-    /// Writes `metrics.json` into `out`.
+    /// Writes `metrics.json` into `out` atomically: a temporary file in the
+    /// same folder, renamed over it, so a reader never sees half a file.
     ///
     /// # Errors
     /// When the file cannot be written.
     pub fn write(&self, out: &Path) -> Result<()> {
         let path = out.join("metrics.json");
-        std::fs::write(&path, serde_json::to_string_pretty(&self.json)? + "\n")
-            .with_context(|| format!("writing {}", path.display()))
+        let partial = out.join("metrics.json.partial");
+        std::fs::write(&partial, serde_json::to_string_pretty(&self.json)? + "\n")
+            .with_context(|| format!("writing {}", partial.display()))?;
+        std::fs::rename(&partial, &path).with_context(|| format!("writing {}", path.display()))
     }
 }

@@ -1,6 +1,7 @@
 //! `timeseries.csv`, streamed: every 10th period's truth (desired and true
 //! leg lengths, leg forces, platform position), parking included, written as
-//! the run goes so that a run that stops early keeps what it had.
+//! the run goes and flushed every simulated second, so that a run that stops
+//! early, or is killed, keeps what it had up to its last second.
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -23,6 +24,8 @@ pub struct TimeSeries {
     geometry: Geometry,
     trajectory: Trajectory,
     count: usize,
+    /// The next whole simulated second at which the file is flushed [s].
+    next_flush: f64,
     error: Option<std::io::Error>,
 }
 
@@ -34,7 +37,9 @@ impl TimeSeries {
     pub fn create(dir: &Path, geometry: &Geometry, trajectory: &Trajectory) -> Result<Self> {
         let path = dir.join("timeseries.csv");
         let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-        let mut out = BufWriter::new(file);
+        // A second of rows is about 25 kB: a large buffer leaves the writes
+        // to the flush every simulated second.
+        let mut out = BufWriter::with_capacity(1 << 20, file);
         let mut header = String::from("time_s");
         for i in 1..=6 {
             header += &format!(",leg{i}_desired_m,leg{i}_length_m,leg{i}_force_n");
@@ -47,6 +52,7 @@ impl TimeSeries {
             geometry: geometry.clone(),
             trajectory: trajectory.clone(),
             count: 0,
+            next_flush: 1.0,
             error: None,
         })
     }
@@ -80,6 +86,42 @@ impl TimeSeries {
     }
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ModelSource;
+    use stewart_sim::rig::SimRigBuilder;
+
+    #[test]
+    fn every_simulated_second_reaches_the_file_before_the_run_ends() {
+        let dir = std::env::temp_dir().join(format!("stewart-timeseries-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let g = ModelSource::default().load().unwrap();
+        let trajectory = Trajectory::table2();
+        let mut series = TimeSeries::create(&dir, &g, &trajectory).unwrap();
+        let truth = SimRigBuilder::new(&g).build_unsupervised().unwrap().truth();
+        let rows = |dir: &Path| {
+            std::fs::read_to_string(dir.join("timeseries.csv"))
+                .unwrap()
+                .lines()
+                .count()
+        };
+        for k in 0..2500 {
+            let t = PlantTruth {
+                time: (k + 1) as f64 * 1e-3,
+                ..truth
+            };
+            series.on_truth(&t, Lifecycle::Active);
+        }
+        // 2.5 s in, not finished: the header and the rows up to 2 s (every
+        // 10th period: 200) are on disk, the half second since is buffered.
+        assert_eq!(rows(&dir), 1 + 200);
+        series.finish().unwrap();
+        assert_eq!(rows(&dir), 1 + 250);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
+
 impl TruthObserver for TimeSeries {
     fn on_truth(&mut self, truth: &PlantTruth, _phase: Lifecycle) {
         if self.count.is_multiple_of(EVERY)
@@ -89,5 +131,11 @@ impl TruthObserver for TimeSeries {
             self.error = Some(e);
         }
         self.count += 1;
+        if truth.time >= self.next_flush && self.error.is_none() {
+            self.next_flush = truth.time.floor() + 1.0;
+            if let Err(e) = self.out.flush() {
+                self.error = Some(e);
+            }
+        }
     }
 }
