@@ -86,6 +86,24 @@ impl TimeSeries {
     }
 }
 
+impl TruthObserver for TimeSeries {
+    fn on_truth(&mut self, truth: &PlantTruth, _phase: Lifecycle) {
+        if self.count.is_multiple_of(EVERY)
+            && self.error.is_none()
+            && let Err(e) = self.row(truth)
+        {
+            self.error = Some(e);
+        }
+        self.count += 1;
+        if truth.time >= self.next_flush && self.error.is_none() {
+            self.next_flush = truth.time.floor() + 1.0;
+            if let Err(e) = self.out.flush() {
+                self.error = Some(e);
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -119,23 +137,5 @@ mod tests {
         series.finish().unwrap();
         assert_eq!(rows(&dir), 1 + 250);
         std::fs::remove_dir_all(&dir).unwrap();
-    }
-}
-
-impl TruthObserver for TimeSeries {
-    fn on_truth(&mut self, truth: &PlantTruth, _phase: Lifecycle) {
-        if self.count.is_multiple_of(EVERY)
-            && self.error.is_none()
-            && let Err(e) = self.row(truth)
-        {
-            self.error = Some(e);
-        }
-        self.count += 1;
-        if truth.time >= self.next_flush && self.error.is_none() {
-            self.next_flush = truth.time.floor() + 1.0;
-            if let Err(e) = self.out.flush() {
-                self.error = Some(e);
-            }
-        }
     }
 }
