@@ -183,25 +183,31 @@ fn pose_files_are_checked_naming_file_line_and_value() {
     }
 }
 
-#[test]
-fn interrupted_run_still_writes_its_metrics_marked_incomplete() {
-    let dir = temp_dir("run_interrupt");
+/// Starts a 120 s run in a fresh folder `name`; its output folder.
+fn spawn_long_run(name: &str) -> (std::process::Child, PathBuf) {
+    let dir = temp_dir(name);
     let scenario = write_scenario(
         &dir,
         "long",
         &SHORT_SINE.replace("duration_s = 3.0", "duration_s = 120.0"),
     );
     let out = dir.join("out");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_stewart"))
+    let child = Command::new(env!("CARGO_BIN_EXE_stewart"))
         .args([
             "run",
             scenario.to_str().unwrap(),
             "--out",
             out.to_str().unwrap(),
         ])
-        .stdout(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::null())
         .spawn()
         .unwrap();
+    (child, out)
+}
+
+#[test]
+fn interrupted_run_still_writes_its_metrics_marked_incomplete() {
+    let (mut child, out) = spawn_long_run("run_interrupt");
     std::thread::sleep(std::time::Duration::from_millis(1500));
     let killed = Command::new("kill")
         .args(["-INT", &child.id().to_string()])
@@ -225,23 +231,7 @@ fn interrupted_run_still_writes_its_metrics_marked_incomplete() {
 /// half metrics file.
 #[test]
 fn a_killed_run_keeps_its_time_series_up_to_its_last_second() {
-    let dir = temp_dir("run_killed");
-    let scenario = write_scenario(
-        &dir,
-        "long",
-        &SHORT_SINE.replace("duration_s = 3.0", "duration_s = 120.0"),
-    );
-    let out = dir.join("out");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_stewart"))
-        .args([
-            "run",
-            scenario.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .stdout(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    let (mut child, out) = spawn_long_run("run_killed");
     // Wait (at most a minute) until three simulated seconds have been
     // flushed: 300 rows of every 10th period.
     let series = out.join("timeseries.csv");

@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use crate::controller::{Controller, Reference};
-use crate::rig::{Rig, RigError, Severity, Tick};
+use crate::rig::{Rig, RigError, Severity};
 use crate::sample::{SensorSample, ValveCommand};
 use crate::supervisor::{FaultReason, SafetyEvent, Supervisor};
 
@@ -130,17 +130,31 @@ impl Lateness {
     }
 }
 
-/// Waits for the next period: counts it and its missed ticks; returns the
-/// tick and how many periods were late, `late_now` of them before the wait.
-fn next_tick<R: Rig>(
+/// Waits for the next period, counts it and its missed ticks, and applies
+/// the late-period policy (`late_now` periods late before the wait). The
+/// next period's time, or `None` when the loop must end, its fault latched.
+fn advance<R: Rig>(
     rig: &mut Supervisor<R>,
     report: &mut RunReport,
+    late: &mut Lateness,
     late_now: u64,
-) -> Result<(Tick, u64), RigError> {
-    let tick = rig.wait()?;
+    time: f64,
+) -> Option<f64> {
+    let tick = match rig.wait() {
+        Ok(tick) => tick,
+        Err(e) => {
+            rig_error(rig, time, &e);
+            return None;
+        }
+    };
     report.periods += 1;
     report.missed_ticks += tick.missed;
-    Ok((tick, late_now + tick.missed))
+    if late.add(late_now + tick.missed) {
+        let periods = late.in_a_row;
+        rig.raise(tick.time, None, FaultReason::LateTooLong { periods });
+        return None;
+    }
+    Some(tick.time)
 }
 
 /// Runs `controller` on `rig` along `reference` until the rig's clock
@@ -196,24 +210,9 @@ pub fn run<R: Rig, C: Controller>(
                     rig_error(rig, time, &e);
                     break;
                 }
-                match next_tick(rig, &mut report, 1) {
-                    Ok((tick, periods)) => {
-                        now = Some(tick.time);
-                        if late.add(periods) {
-                            rig.raise(
-                                tick.time,
-                                None,
-                                FaultReason::LateTooLong {
-                                    periods: late.in_a_row,
-                                },
-                            );
-                            break;
-                        }
-                    }
-                    Err(e) => {
-                        rig_error(rig, time, &e);
-                        break;
-                    }
+                match advance(rig, &mut report, &mut late, 1, time) {
+                    Some(t) => now = Some(t),
+                    None => break,
                 }
                 continue;
             }
@@ -267,24 +266,9 @@ pub fn run<R: Rig, C: Controller>(
             observer.on_event(event);
         }
         seen_events = rig.events().len();
-        match next_tick(rig, &mut report, 0) {
-            Ok((tick, periods)) => {
-                now = Some(tick.time);
-                if late.add(periods) {
-                    rig.raise(
-                        tick.time,
-                        None,
-                        FaultReason::LateTooLong {
-                            periods: late.in_a_row,
-                        },
-                    );
-                    break;
-                }
-            }
-            Err(e) => {
-                rig_error(rig, sample.time, &e);
-                break;
-            }
+        match advance(rig, &mut report, &mut late, 0, sample.time) {
+            Some(t) => now = Some(t),
+            None => break,
         }
     }
     for event in &rig.events()[seen_events..] {
