@@ -3,7 +3,8 @@
 //! the `stewart-app` library; this crate holds flags, printing and exit codes.
 //!
 //! Exit codes: 0 success (or every pass criterion met), 1 a pass criterion
-//! failed, 2 an error (bad input, unreachable pose, failed run).
+//! failed, 2 an error (bad input, unreachable pose, failed run), 3 a run
+//! interrupted by Ctrl-C or SIGTERM (parked, outputs kept).
 
 mod args;
 mod commands;

@@ -34,7 +34,8 @@ pub struct Args {
     pub rerun: RerunArgs,
 }
 
-/// Runs the command: 0 when every criterion passes, 1 when one fails.
+/// Runs the command: 0 when every criterion passes, 1 when one fails, 3
+/// when the run was interrupted.
 pub fn run(args: &Args) -> Result<ExitCode> {
     let scenario = Scenario::load(&args.scenario)?;
     let recording = args.rerun.options()?;
@@ -72,16 +73,15 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         if metrics.pass { "PASS" } else { "FAIL" }
     );
     for c in m["criteria"].as_array().into_iter().flatten() {
+        let (value, verdict) = match c["value"].as_f64() {
+            None => ("-".to_string(), "not evaluated"),
+            Some(v) if c["pass"].as_bool() == Some(true) => (format!("{v:.4}"), "pass"),
+            Some(v) => (format!("{v:.4}"), "FAIL"),
+        };
         println!(
-            "  {:<28} limit {:>10.4}  value {:>10.4}  {}",
+            "  {:<28} limit {:>10.4}  value {value:>10}  {verdict}",
             c["name"].as_str().unwrap_or(""),
             c["limit"].as_f64().unwrap_or(0.0),
-            c["value"].as_f64().unwrap_or(0.0),
-            if c["pass"].as_bool() == Some(true) {
-                "pass"
-            } else {
-                "FAIL"
-            }
         );
     }
     println!("metrics: {}", out.join("metrics.json").display());
@@ -90,9 +90,15 @@ pub fn run(args: &Args) -> Result<ExitCode> {
     {
         println!("recording: {}", path.display());
     }
-    Ok(if metrics.pass {
+    Ok(if m["outcome"] == "interrupted" {
+        ExitCode::from(INTERRUPTED)
+    } else if metrics.pass {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     })
 }
+
+/// Exit code of a run stopped by Ctrl-C or SIGTERM: parked, its outputs
+/// kept and marked incomplete, its criteria not a verdict.
+pub const INTERRUPTED: u8 = 3;

@@ -215,10 +215,9 @@ fn interrupted_run_still_writes_its_metrics_marked_incomplete() {
         .unwrap();
     assert!(killed.success());
     let status = child.wait().unwrap();
-    assert!(
-        status.code().is_some(),
-        "exited by itself after parking, not killed by the signal"
-    );
+    // Exited by itself after parking, not killed by the signal, with the
+    // interrupted run's own code.
+    assert_eq!(status.code(), Some(3));
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(m["complete"], false);

@@ -74,7 +74,8 @@ impl<R: Rig> Supervisor<R> {
         }
     }
 
-    /// Periods in which at least one command was saturated.
+    /// Controlled periods (parking excluded) in which at least one command
+    /// was saturated.
     pub fn saturated_periods(&self) -> usize {
         self.saturated_periods
     }
@@ -224,7 +225,9 @@ impl<R: Rig> Rig for Supervisor<R> {
             saturated |= limited != volts[i];
             volts[i] = limited;
         }
-        if saturated {
+        // Saturation is a figure of the controlled run; the parking move's
+        // commands are the supervisor's own.
+        if saturated && self.inner.state() == Lifecycle::Active {
             self.saturated_periods += 1;
         }
         if self.fault.is_none() {
@@ -299,6 +302,14 @@ mod tests {
         assert_eq!(&written[..6], &[2.0, 4.0, 6.0, 8.0, 10.0, 10.0]);
         assert_eq!(s.saturated_periods(), 20);
         assert!(s.fault().is_none(), "saturation alone is no fault");
+        // Parking's commands are not the controller's: not counted.
+        s.park().unwrap();
+        s.write(&ValveCommand {
+            volts: Vector6::repeat(-25.0),
+        })
+        .unwrap();
+        assert_eq!(s.inner().written.last().unwrap().volts[0], 8.0);
+        assert_eq!(s.saturated_periods(), 20);
     }
 
     #[test]

@@ -22,7 +22,7 @@
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `hydraulics` | null on the paper model; else `pump_saturated_s` (time at the pump's full flow), `peak_pump_flow_l_min`, `min_supply_pressure_mpa`, `peak_chamber_pressure_mpa` (gauge) |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
-//! | `criteria` | per criterion: `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `no_supervisor_fault` `supervisor_fault_expected` or `min_pump_saturated_s`), `limit`, `value`, `pass` |
+//! | `criteria` | per criterion (`value` null and `evaluated` false when the run ended before the criterion's window or the step's end: never a pass): `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `no_supervisor_fault` `supervisor_fault_expected` or `min_pump_saturated_s`), `limit`, `value`, `evaluated`, `pass` |
 //! | `pass` | every criterion passed |
 
 mod stats;
@@ -109,68 +109,76 @@ impl Metrics {
         let worst_max = worst(leg_stats, |s| s.summary().1);
         let faulted = matches!(report.outcome, RunOutcome::Faulted(_));
         let c = &scenario.criteria;
-        let mut criteria = Vec::new();
+        // A criterion on the window is evaluated only when the run reached
+        // it: one stopped before is not a pass (issue 20).
+        let in_window = leg_stats[0].count() > 0;
+        let windowed = |value: f64| in_window.then_some(value);
+        let within = |value: Option<f64>, limit: f64| value.is_some_and(|v| v <= limit);
+        let mut criteria: Vec<(&str, f64, Option<f64>, bool)> = Vec::new();
         if let Some(limit) = c.rms_leg_error {
+            let value = windowed(worst_rms);
             criteria.push((
                 "rms_leg_error_mm",
                 limit * 1e3,
-                worst_rms * 1e3,
-                worst_rms <= limit,
+                value.map(|v| v * 1e3),
+                within(value, limit),
             ));
         }
         if let Some(limit) = c.max_leg_error {
+            let value = windowed(worst_max);
             criteria.push((
                 "max_leg_error_mm",
                 limit * 1e3,
-                worst_max * 1e3,
-                worst_max <= limit,
+                value.map(|v| v * 1e3),
+                within(value, limit),
             ));
         }
-        let worst_dof =
-            |axes: std::ops::Range<usize>| dof_stats.map_or(0.0, |d| worst(&d[axes], Stats::rms));
+        let worst_dof = |axes: std::ops::Range<usize>| {
+            dof_stats
+                .filter(|_| in_window)
+                .map(|d| worst(&d[axes], Stats::rms))
+        };
         if let Some(limit) = c.rms_translation_error {
-            let value = worst_dof(0..3) * 1e-3;
+            let value = worst_dof(0..3).map(|v| v * 1e-3);
             criteria.push((
                 "rms_translation_error_mm",
                 limit * 1e3,
-                value * 1e3,
-                value <= limit,
+                value.map(|v| v * 1e3),
+                within(value, limit),
             ));
         }
         if let Some(limit) = c.rms_rotation_error {
-            let value = worst_dof(3..6).to_radians();
+            let value = worst_dof(3..6).map(f64::to_radians);
             criteria.push((
                 "rms_rotation_error_deg",
                 limit.to_degrees(),
-                value.to_degrees(),
-                value <= limit,
+                value.map(f64::to_degrees),
+                within(value, limit),
             ));
         }
         if let Some((limit, _)) = c.settling {
-            let time = truth
-                .and_then(TruthMetrics::settling_time)
-                .unwrap_or(f64::INFINITY);
-            criteria.push(("settling_time_s", limit, time, time <= limit));
+            let time = truth.and_then(TruthMetrics::settling_time);
+            criteria.push(("settling_time_s", limit, time, within(time, limit)));
         }
         if c.expect_supervisor_fault {
             criteria.push((
                 "supervisor_fault_expected",
                 1.0,
-                f64::from(u8::from(faulted)),
+                Some(f64::from(u8::from(faulted))),
                 faulted,
             ));
         } else if c.no_supervisor_fault {
             criteria.push((
                 "no_supervisor_fault",
                 0.0,
-                report.events.len() as f64,
+                Some(report.events.len() as f64),
                 report.events.is_empty(),
             ));
         }
         let hydraulics = truth.and_then(TruthMetrics::hydraulics);
         if let Some(limit) = c.min_pump_saturated {
             let value = hydraulics.as_ref().map_or(0.0, |h| h.pump_saturated);
-            criteria.push(("min_pump_saturated_s", limit, value, value >= limit));
+            criteria.push(("min_pump_saturated_s", limit, Some(value), value >= limit));
         }
         let pass = criteria.iter().all(|c| c.3);
         let outcome = match report.outcome {
@@ -220,7 +228,7 @@ impl Metrics {
                 "peak_chamber_pressure_mpa": h.peak_chamber_gauge * 1e-6,
             })),
             "events": report.events.iter().map(|e| json!({"time_s": e.time, "leg": e.leg, "reason": e.reason.to_string()})).collect::<Vec<_>>(),
-            "criteria": criteria.iter().map(|(n, l, v, p)| json!({"name": n, "limit": l, "value": v, "pass": p})).collect::<Vec<_>>(),
+            "criteria": criteria.iter().map(|(n, l, v, p)| json!({"name": n, "limit": l, "value": v, "evaluated": v.is_some(), "pass": p})).collect::<Vec<_>>(),
             "pass": pass,
         });
         Self { json, pass }
@@ -237,5 +245,54 @@ impl Metrics {
         std::fs::write(&partial, serde_json::to_string_pretty(&self.json)? + "\n")
             .with_context(|| format!("writing {}", partial.display()))?;
         std::fs::rename(&partial, &path).with_context(|| format!("writing {}", path.display()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use stewart_rig::step_loop::{RunOutcome, RunReport};
+
+    use super::*;
+
+    /// Issue 20: a run stopped before its window says so, and fails.
+    #[test]
+    fn criteria_whose_window_never_started_are_not_evaluated_and_fail() {
+        let text = include_str!("../../../../../tests/fixtures/short-sine.toml").replace(
+            "rms_leg_error_mm = 1.0",
+            "rms_leg_error_mm = 1.0\nwindow_start_s = 2.0",
+        );
+        let scenario = Scenario::parse(Path::new("short.toml"), &text).unwrap();
+        let report = RunReport {
+            outcome: RunOutcome::Interrupted,
+            periods: 1500,
+            parking_periods: 0,
+            overruns: 0,
+            worst_update: 0.0,
+            worst_period: 0.0,
+            missed_ticks: 0,
+            retries: 0,
+            parked: true,
+            events: Vec::new(),
+        };
+        let figures = LoopFigures {
+            report: &report,
+            saturated_periods: 0,
+            wall_time: 1.0,
+            jitter: None,
+            recorded: None,
+        };
+        let tracking = TrackingMetrics::new(2.0);
+        let truth = TruthMetrics::new(&scenario);
+        let m = Metrics::assemble(&scenario, &figures, &tracking, Some(&truth));
+        let rms = &m.json["criteria"][0];
+        assert_eq!(rms["name"], "rms_leg_error_mm");
+        assert!(rms["value"].is_null());
+        assert_eq!(rms["evaluated"], false);
+        assert_eq!(rms["pass"], false);
+        // The supervisor criterion is evaluated whatever the window.
+        assert_eq!(m.json["criteria"][1]["evaluated"], true);
+        assert!(!m.pass);
     }
 }

@@ -31,6 +31,11 @@ impl Stats {
         )
     }
 
+    /// How many values were pushed.
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
     /// RMS of the values; zero when nothing was pushed.
     pub fn rms(&self) -> f64 {
         self.summary().0

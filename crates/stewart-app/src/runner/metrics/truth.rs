@@ -45,6 +45,8 @@ pub struct TruthMetrics {
     pub peak_flow_demand: f64,
     /// The last time after the step's end that a leg was outside the band [s].
     settling_last_out: f64,
+    /// Controlled periods after the step's end.
+    settling_periods: usize,
     /// Hydraulic figures, from the first period on a hydraulic plant.
     hydraulics: Option<HydraulicFigures>,
     pump_saturated_periods: usize,
@@ -71,15 +73,19 @@ impl TruthMetrics {
             dof: [Stats::default(); 6],
             peak_flow_demand: 0.0,
             settling_last_out: settling.map_or(0.0, |(end, _)| end),
+            settling_periods: 0,
             hydraulics: None,
             pump_saturated_periods: 0,
             periods: 0,
         }
     }
 
-    /// Time after the step's end until the legs stayed within the band [s].
+    /// Time after the step's end until the legs stayed within the band [s];
+    /// `None` without a settling criterion or when the run ended before the
+    /// step did.
     pub fn settling_time(&self) -> Option<f64> {
-        self.settling.map(|(end, _)| self.settling_last_out - end)
+        let (end, _) = self.settling?;
+        (self.settling_periods > 0).then_some(self.settling_last_out - end)
     }
 
     /// What the hydraulics did, on a hydraulic plant.
@@ -138,9 +144,11 @@ impl TruthObserver for TruthMetrics {
             .max(t.legs.rate.abs().sum() * PISTON_AREA);
         if let Some((end, band)) = self.settling
             && t.time >= end
-            && (desired_legs - t.legs.length).amax() > band
         {
-            self.settling_last_out = self.settling_last_out.max(t.time);
+            self.settling_periods += 1;
+            if (desired_legs - t.legs.length).amax() > band {
+                self.settling_last_out = self.settling_last_out.max(t.time);
+            }
         }
     }
 }
