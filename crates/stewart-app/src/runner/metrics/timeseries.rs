@@ -1,5 +1,6 @@
 //! `timeseries.csv`, streamed: every 10th period's truth (desired and true
-//! leg lengths, leg forces, platform position), parking included, written as
+//! leg lengths, leg forces, platform position) and its `phase` (`run` while
+//! the controller drives, `parking` after), parking included, written as
 //! the run goes and flushed every simulated second, so that a run that stops
 //! early, or is killed, keeps what it had up to its last second.
 
@@ -44,7 +45,7 @@ impl TimeSeries {
         for i in 1..=6 {
             header += &format!(",leg{i}_desired_m,leg{i}_length_m,leg{i}_force_n");
         }
-        writeln!(out, "{header},x_m,y_m,z_m")
+        writeln!(out, "{header},x_m,y_m,z_m,phase")
             .with_context(|| format!("writing {}", path.display()))?;
         Ok(Self {
             path,
@@ -57,7 +58,7 @@ impl TimeSeries {
         })
     }
 
-    fn row(&mut self, t: &PlantTruth) -> std::io::Result<()> {
+    fn row(&mut self, t: &PlantTruth, phase: Lifecycle) -> std::io::Result<()> {
         let r = self.trajectory.reference(&self.geometry, t.time);
         let w = &mut self.out;
         write!(w, "{:.4}", t.time)?;
@@ -69,7 +70,12 @@ impl TimeSeries {
             )?;
         }
         let p = &t.pose.position;
-        writeln!(w, ",{:.9},{:.9},{:.9}", p.x, p.y, p.z)
+        let phase = if phase == Lifecycle::Active {
+            "run"
+        } else {
+            "parking"
+        };
+        writeln!(w, ",{:.9},{:.9},{:.9},{phase}", p.x, p.y, p.z)
     }
 
     /// Flushes the file and reports the first write error of the run.
@@ -87,10 +93,10 @@ impl TimeSeries {
 }
 
 impl TruthObserver for TimeSeries {
-    fn on_truth(&mut self, truth: &PlantTruth, _phase: Lifecycle) {
+    fn on_truth(&mut self, truth: &PlantTruth, phase: Lifecycle) {
         if self.count.is_multiple_of(EVERY)
             && self.error.is_none()
-            && let Err(e) = self.row(truth)
+            && let Err(e) = self.row(truth, phase)
         {
             self.error = Some(e);
         }
@@ -134,8 +140,19 @@ mod tests {
         // 2.5 s in, not finished: the header and the rows up to 2 s (every
         // 10th period: 200) are on disk, the half second since is buffered.
         assert_eq!(rows(&dir), 1 + 200);
+        series.on_truth(
+            &PlantTruth {
+                time: 2.501,
+                ..truth
+            },
+            Lifecycle::Parking,
+        );
         series.finish().unwrap();
-        assert_eq!(rows(&dir), 1 + 250);
+        let text = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+        assert_eq!(text.lines().count(), 1 + 251);
+        assert!(text.lines().next().unwrap().ends_with(",phase"));
+        assert!(text.lines().nth(250).unwrap().ends_with(",run"));
+        assert!(text.lines().nth(251).unwrap().ends_with(",parking"));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
