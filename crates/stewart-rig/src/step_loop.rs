@@ -45,9 +45,10 @@ impl LoopConfig {
 }
 
 /// How a run ended.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub enum RunOutcome {
     /// The whole duration ran.
+    #[default]
     Completed,
     /// A fault stopped the run; the rig parked or stopped.
     Faulted(SafetyEvent),
@@ -55,8 +56,8 @@ pub enum RunOutcome {
     Interrupted,
 }
 
-/// What a run did.
-#[derive(Debug, Clone, PartialEq)]
+/// What a run did; the default is a run that has not started.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct RunReport {
     /// How it ended.
     pub outcome: RunOutcome,
@@ -179,18 +180,7 @@ pub fn run<R: Rig, C: Controller>(
     let deadline = config.deadline.unwrap_or(period);
     // The last period starts before the end, to half a period's rounding.
     let end = config.duration - 0.5 * period;
-    let mut report = RunReport {
-        outcome: RunOutcome::Completed,
-        periods: 0,
-        parking_periods: 0,
-        overruns: 0,
-        worst_update: 0.0,
-        worst_period: 0.0,
-        missed_ticks: 0,
-        retries: 0,
-        parked: false,
-        events: Vec::new(),
-    };
+    let mut report = RunReport::default();
     let mut late = Lateness {
         in_a_row: 0,
         limit: config.max_late_periods,

@@ -267,14 +267,8 @@ mod tests {
         let report = RunReport {
             outcome: RunOutcome::Interrupted,
             periods: 1500,
-            parking_periods: 0,
-            overruns: 0,
-            worst_update: 0.0,
-            worst_period: 0.0,
-            missed_ticks: 0,
-            retries: 0,
             parked: true,
-            events: Vec::new(),
+            ..RunReport::default()
         };
         let figures = LoopFigures {
             report: &report,
