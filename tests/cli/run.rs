@@ -130,32 +130,12 @@ fn pose_files_are_checked_naming_file_line_and_value() {
     });
     let cases = [
         ("fine", format!("{header}{good}"), None),
-        (
-            "header",
-            format!("time,x,y,z\n{good}"),
-            Some("header.csv:1: header"),
-        ),
+        // One bad file: the pose-file rules are unit-tested in the library
+        // (stewart-app, scenario/poses.rs); the binary must exit 2 naming it.
         (
             "text",
             format!("{header}0.00,0,0,0,0,0,0\n0.01,0,abc,0,0,0,0\n"),
             Some("text.csv:3: y_mm = \"abc\""),
-        ),
-        (
-            "uneven",
-            format!("{header}0.00,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.03,0,0,0,0,0,0\n"),
-            Some("breaks the uniform step"),
-        ),
-        (
-            "short",
-            format!(
-                "{header}{}",
-                rows(&|k| format!("{:.2},0,0,0,0,0,0\n", k as f64 * 0.01))
-                    .lines()
-                    .take(101)
-                    .collect::<Vec<_>>()
-                    .join("\n")
-            ),
-            Some("ends at 1 s"),
         ),
     ];
     for (name, csv, expected) in cases {

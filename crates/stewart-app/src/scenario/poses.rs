@@ -66,3 +66,60 @@ pub fn load(path: &Path) -> Result<PoseTable> {
     }
     PoseTable::new(&samples).map_err(|e| anyhow!("{f}: {e}"))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Writes `csv` as `name.csv` in a scratch folder and loads it.
+    fn load_text(name: &str, csv: &str) -> Result<PoseTable> {
+        let dir = std::env::temp_dir().join(format!("stewart-poses-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(format!("{name}.csv"));
+        std::fs::write(&path, csv).unwrap();
+        load(&path)
+    }
+
+    #[test]
+    fn pose_files_are_checked_naming_file_line_and_value() {
+        let header = "time_s,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n";
+        let good: String = (0..=400)
+            .map(|k| {
+                format!(
+                    "{:.2},0,0,{:.4},0,0,0\n",
+                    k as f64 * 0.01,
+                    5.0 * (k as f64 * 0.01).sin()
+                )
+            })
+            .collect();
+        let table = load_text("fine", &format!("{header}{good}")).unwrap();
+        assert!((table.end() - 4.0).abs() < 1e-9);
+        let cases = [
+            (
+                "header",
+                format!("time,x,y,z\n{good}"),
+                "header.csv:1: header",
+            ),
+            (
+                "text",
+                format!("{header}0.00,0,0,0,0,0,0\n0.01,0,abc,0,0,0,0\n"),
+                "text.csv:3: y_mm = \"abc\"",
+            ),
+            (
+                "uneven",
+                format!("{header}0.00,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.03,0,0,0,0,0,0\n"),
+                "breaks the uniform step",
+            ),
+            (
+                "late",
+                format!("{header}0.50,0,0,0,0,0,0\n0.51,0,0,0,0,0,0\n"),
+                "the first time_s is 0.5",
+            ),
+            ("empty", String::new(), "empty.csv: empty"),
+        ];
+        for (name, csv, expected) in cases {
+            let e = format!("{:#}", load_text(name, &csv).unwrap_err());
+            assert!(e.contains(expected), "{name}: {e}");
+        }
+    }
+}

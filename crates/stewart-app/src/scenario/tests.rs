@@ -134,3 +134,39 @@ fn every_rule_names_file_field_and_value() {
         );
     }
 }
+
+#[test]
+fn a_pose_file_must_cover_the_run_and_be_named() {
+    let csv = |file: &str, duration: &str| {
+        SHORT_SINE
+            .replace("kind = \"axis-sine\"", "kind = \"csv\"")
+            .replace("axis = \"heave\"", file)
+            .replace("amplitude_mm = 20.0\n", "")
+            .replace("frequency_hz = 0.5\n", "")
+            .replace("blend_s = 1.0\n", "")
+            .replace("duration_s = 3.0", duration)
+    };
+    // The shipped lane change, beside the scenarios.
+    let s = parse(
+        "lane",
+        &csv("file = \"poses/lane-change.csv\"", "duration_s = 3.0"),
+    );
+    assert!(s.is_ok(), "{:#}", s.unwrap_err());
+    let e = format!(
+        "{:#}",
+        parse(
+            "long",
+            &csv("file = \"poses/lane-change.csv\"", "duration_s = 1000.0")
+        )
+        .unwrap_err()
+    );
+    assert!(
+        e.contains("field `scenario.duration_s` = 1000") && e.contains("ends at"),
+        "{e}"
+    );
+    let e = format!(
+        "{:#}",
+        parse("nofile", &csv("", "duration_s = 3.0")).unwrap_err()
+    );
+    assert!(e.contains("field `trajectory.file` = missing"), "{e}");
+}

@@ -68,6 +68,7 @@ pub(super) fn parse_section(p: &Path, sweep: Option<&SweepSection>) -> Result<Sw
 }
 
 /// One varied figure: `count` values from `from` to `to`.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Range {
     /// The figure's name (see [`VARIABLES`]).
     pub name: String,
@@ -189,5 +190,68 @@ impl Scenario {
         }
         check_envelope(&self.path, &s.geometry, &s.trajectory, s.duration)?;
         Ok(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn base() -> Scenario {
+        let text = include_str!("../../../../tests/fixtures/short-sine.toml")
+            .replace("kind = \"axis-sine\"\naxis = \"heave\"\namplitude_mm = 20.0\nfrequency_hz = 0.5\nblend_s = 1.0", "kind = \"table2-circle\"");
+        Scenario::parse(Path::new("short.toml"), &text).unwrap()
+    }
+
+    #[test]
+    fn ranges_parse_and_bad_ones_are_named() {
+        let r = parse_range("payload_kg=0..500:6").unwrap();
+        assert_eq!(
+            (r.name.as_str(), r.from, r.to, r.count),
+            ("payload_kg", 0.0, 500.0, 6)
+        );
+        for bad in [
+            "payload_kg",
+            "payload_kg=0..500",
+            "payload_kg=0-500:6",
+            "payload_kg=0..500:0",
+            "payload_kg=nan..1:2",
+        ] {
+            let e = parse_range(bad).unwrap_err().to_string();
+            assert!(e.contains("expected NAME=FROM..TO:COUNT"), "{bad}: {e}");
+        }
+        let e = parse_range("mass=0..1:2").unwrap_err().to_string();
+        assert!(e.contains("unknown figure \"mass\""), "{e}");
+    }
+
+    #[test]
+    fn varied_figures_reach_the_scenario_and_bad_values_are_named() {
+        let s = base();
+        let heavy = s.with("payload_kg", 250.0).unwrap();
+        assert_eq!(
+            heavy.geometry.payload,
+            s.rated_geometry.payload_scaled_to(250.0).unwrap()
+        );
+        let fast = s.with("f", 1.0).unwrap();
+        assert!(
+            matches!(fast.trajectory, Trajectory::Table2Circle { frequency, .. } if frequency == 1.0)
+        );
+        for (name, value, expected) in [
+            ("payload_kg", 3000.0, "must be within 0…2000 kg"),
+            ("f", -1.0, "must be positive"),
+            ("stiffness_factor", 0.1, "must be within 0.4…2"),
+            ("noise_v", 2.0, "must be within 0…1 V"),
+            ("gamma_r", 0.1, "not adaptive-backstepping"),
+            ("f", f64::NAN, "not a finite number"),
+        ] {
+            let e = s.with(name, value).unwrap_err().to_string();
+            assert!(
+                e.contains("short.toml") && e.contains(expected),
+                "{name} = {value}: {e}"
+            );
+        }
+        // A circle too fast for Table 1's envelope is refused like a file's.
+        let e = s.with("f", 20.0).unwrap_err().to_string();
+        assert!(e.contains("beyond"), "{e}");
     }
 }
