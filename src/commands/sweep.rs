@@ -2,11 +2,16 @@
 //! varied figures, in parallel on all cores, with a summary table and CSV;
 //! `--shard K/N` runs one slice for a batch scheduler, `--merge` joins them.
 //! The sweep itself is `stewart_app::sweep`; this is its flags and printing.
+//! Ctrl-C stops it: runs in progress park, no new one starts, the table is
+//! written with an `interrupted` or `not-run` outcome where they stopped,
+//! and the command exits 3.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Context, Result, anyhow, bail};
 use stewart_app::scenario::Scenario;
 use stewart_app::scenario::vary::{Range, parse_range};
 use stewart_app::sweep::{self, Table, parse_shard};
@@ -47,6 +52,13 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<ExitCode> {
     if !args.merge.is_empty() {
         return merge(args);
+    }
+    // Ctrl-C and SIGTERM stop the sweep, from here on (planning included): no
+    // run starts, the running ones park, and the table is written with what ran.
+    let stop = Arc::new(AtomicBool::new(false));
+    for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        signal_hook::flag::register(signal, stop.clone())
+            .context("installing the signal handler")?;
     }
     let path = args
         .scenario
@@ -93,7 +105,7 @@ pub fn run(args: &Args) -> Result<ExitCode> {
     if !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
-    let rows = sweep::run_all(&runs, &out, recording.as_ref(), &|| bar.inc(1));
+    let rows = sweep::run_all(&runs, &out, recording.as_ref(), &stop, &|| bar.inc(1));
     bar.finish_and_clear();
     let table = Table::new(&ranges, &rows?);
     println!("{}", table.header.replace(',', "  "));
@@ -101,17 +113,19 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         println!("{}", line.replace(',', "  "));
     }
     let path = table.write(&out, shard)?;
+    let verdict = match (table.complete, table.all_pass) {
+        (false, _) => "INCOMPLETE (interrupted)",
+        (true, true) => "all pass",
+        (true, false) => "some FAIL",
+    };
     println!(
-        "{} runs, {}; table: {}",
+        "{} runs, {verdict}; table: {}",
         table.lines.len(),
-        if table.all_pass {
-            "all pass"
-        } else {
-            "some FAIL"
-        },
         path.display()
     );
-    Ok(if table.all_pass {
+    Ok(if !table.complete {
+        ExitCode::from(super::run::INTERRUPTED)
+    } else if table.all_pass {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)

@@ -213,3 +213,54 @@ fn monte_carlo_sweep_is_deterministic_per_seed_and_checks_every_run_first() {
     assert!(stderr(&o).contains("payload_kg = 5000"), "{}", stderr(&o));
     assert!(!dir.join("bad").exists());
 }
+
+/// Issue 20: Ctrl-C during a sweep parks the runs in progress, starts no
+/// new one, writes the table with what ran, and exits 3.
+#[test]
+fn an_interrupted_sweep_parks_its_runs_and_writes_its_partial_table() {
+    let dir = temp_dir("sweep_interrupt");
+    let scenario = write_scenario(
+        &dir,
+        "long",
+        &crate::util::SHORT_SINE.replace("duration_s = 3.0", "duration_s = 60.0"),
+    );
+    let out = dir.join("out");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_stewart"))
+        .args([
+            "sweep",
+            scenario.to_str().unwrap(),
+            "--vary",
+            "payload_kg=0..500:6",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1000));
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    assert_eq!(child.wait().unwrap().code(), Some(3));
+    let rows = csv_rows(&out.join("sweep.csv"));
+    assert_eq!(rows.len(), 1 + 6, "{rows:?}");
+    let outcome = rows[0].split(',').position(|c| c == "outcome").unwrap();
+    let outcomes: Vec<&str> = rows[1..]
+        .iter()
+        .map(|r| r.split(',').nth(outcome).unwrap())
+        .collect();
+    assert!(
+        outcomes
+            .iter()
+            .all(|o| ["completed", "interrupted", "not-run"].contains(o)),
+        "{outcomes:?}"
+    );
+    assert!(outcomes.iter().any(|o| *o != "completed"), "{outcomes:?}");
+    // A run that was stopped parked and wrote its metrics, marked so.
+    for (i, o) in outcomes.iter().enumerate() {
+        let metrics = out.join(format!("run-{i:04}/metrics.json"));
+        assert_eq!(metrics.exists(), *o != "not-run", "run {i}: {o}");
+    }
+}

@@ -120,12 +120,16 @@ pub fn plan(
         .collect()
 }
 
+/// The outcome of a run a stopped sweep never started.
+pub const NOT_RUN: &str = "not-run";
+
 /// One finished run: its index, values and `metrics.json`.
 pub type SweepResult = (usize, Vec<f64>, serde_json::Value);
 
 /// Runs `runs` in parallel, each into `out/run-NNNN` (and its own recording
 /// where `recording` asks), calling `done` after each; results in index
-/// order.
+/// order. Once `stop` is set no run starts (its row's outcome is
+/// `not-run`) and the running ones park, reported `interrupted`.
 ///
 /// # Errors
 /// The first run that could not run (a plant that cannot be built, an
@@ -134,13 +138,17 @@ pub fn run_all(
     runs: &[SweepRun],
     out: &Path,
     recording: Option<&RecordingOptions>,
+    stop: &AtomicBool,
     done: &(dyn Fn() + Sync),
 ) -> Result<Vec<SweepResult>> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    let stop = AtomicBool::new(false);
     let results: Vec<Result<SweepResult>> = runs
         .par_iter()
         .map(|run| {
+            if stop.load(std::sync::atomic::Ordering::SeqCst) {
+                let not_run = serde_json::json!({"outcome": NOT_RUN, "pass": false});
+                return Ok((run.index, run.values.clone(), not_run));
+            }
             let recording = recording.map(|r| RecordingOptions {
                 target: r.target.for_run(&run.scenario.name),
                 rate: r.rate,
@@ -151,7 +159,7 @@ pub fn run_all(
                 realtime: false,
             };
             let dir = out.join(format!("run-{:04}", run.index));
-            let m = run_scenario(&run.scenario, &dir, &stop, &mut hooks)?;
+            let m = run_scenario(&run.scenario, &dir, stop, &mut hooks)?;
             done();
             Ok((run.index, run.values.clone(), m.json))
         })
@@ -170,6 +178,8 @@ pub struct Table {
     pub lines: Vec<String>,
     /// Every run passed its criteria.
     pub all_pass: bool,
+    /// Every run ran to its end: none interrupted, none left unstarted.
+    pub complete: bool,
 }
 
 impl Table {
@@ -181,6 +191,9 @@ impl Table {
             names.join(",")
         );
         let mut all_pass = true;
+        let complete = rows
+            .iter()
+            .all(|(_, _, m)| !matches!(m["outcome"].as_str(), Some("interrupted" | NOT_RUN)));
         let lines = rows
             .iter()
             .map(|(i, values, m)| {
@@ -206,6 +219,7 @@ impl Table {
             header,
             lines,
             all_pass,
+            complete,
         }
     }
 
