@@ -267,7 +267,8 @@ fn every_shipped_scenario_passes() {
 /// Issue 17: `--realtime` paces the run to the wall clock and reports the
 /// period jitter; an unpaced run reports none. Whether every period made
 /// its deadline depends on the machine's load, so only what holds either
-/// way is asserted: no served period starts before its deadline.
+/// way is asserted: no paced period, run or parking, ends before its
+/// deadline (an unpaced run parks its 30 s in well under a second).
 #[test]
 fn realtime_runs_no_faster_than_the_clock_and_report_their_jitter() {
     let dir = temp_dir("run_realtime");
@@ -283,11 +284,18 @@ fn realtime_runs_no_faster_than_the_clock_and_report_their_jitter() {
     let s = scenario.to_str().unwrap();
     stewart(&["run", s, "--realtime", "--out", paced.to_str().unwrap()]);
     stewart(&["run", s, "--out", free.to_str().unwrap()]);
+    let clocked = |m: &serde_json::Value| {
+        m["simulated_s"].as_f64().unwrap() + m["loop"]["parking_s"].as_f64().unwrap()
+    };
     let m = metrics(&paced);
     assert_eq!(m["loop"]["realtime"], true);
     let wall = m["wall_time_s"].as_f64().unwrap();
-    let simulated = m["simulated_s"].as_f64().unwrap();
-    assert!(wall >= simulated - 1e-3, "{wall} s wall for {simulated} s");
+    // The first period is not paced: one period of slack, and rounding.
+    assert!(
+        wall >= clocked(&m) - 2e-3,
+        "{wall} s wall for {} s",
+        clocked(&m)
+    );
     let j = &m["loop"]["jitter_us"];
     let (p50, p99, max) = (j["p50"].as_f64(), j["p99"].as_f64(), j["max"].as_f64());
     assert!(p50 <= p99 && p99 <= max && p50 >= Some(0.0), "{j}");

@@ -96,7 +96,6 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer, noise_vol
     let mut rig = Supervisor::new(sim, SafetyConfig::default());
     // Simulated time: a generous deadline, so a busy CI machine is no fault.
     let config = LoopConfig {
-        duration: 60.0,
         deadline: Some(1.0),
         ..LoopConfig::new(60.0)
     };

@@ -87,7 +87,6 @@ fn run_circle(controller: &mut dyn Controller) -> (f64, f64, RunOutcome) {
         &mut Dyn(controller),
         &|t| traj.reference(&g, t),
         &LoopConfig {
-            duration: 60.0,
             deadline: Some(TEST_DEADLINE),
             ..LoopConfig::new(60.0)
         },

@@ -54,6 +54,14 @@ fn fly(script: impl FnOnce(&mut DummyRig)) -> (RunReport, Supervisor<DummyRig>) 
     (report, rig)
 }
 
+/// The fault a run ended on.
+fn fault(report: &RunReport) -> &FaultReason {
+    match &report.outcome {
+        RunOutcome::Faulted(f) => &f.reason,
+        other => panic!("no fault: {other:?}"),
+    }
+}
+
 /// The last write was zero and the rig is inactive.
 fn assert_zeroed(rig: &Supervisor<DummyRig>) {
     let dummy = rig.inner();
@@ -97,17 +105,12 @@ fn a_lost_sample_holds_the_command_and_the_run_goes_on() {
 fn too_many_late_periods_in_a_row_park() {
     let lost = (20..24).map(|k| (Call::Read, k, Severity::Retry)).collect();
     let (report, rig) = fly(|d| d.failures = lost);
-    let RunOutcome::Faulted(f) = &report.outcome else {
-        panic!("{:?}", report.outcome)
-    };
-    assert_eq!(f.reason, FaultReason::LateTooLong { periods: 4 });
+    assert_eq!(fault(&report), &FaultReason::LateTooLong { periods: 4 });
     assert!(report.parked && report.parking_periods > 0);
     assert_zeroed(&rig);
     // The same from the clock: one tick that missed four periods.
     let (report, rig) = fly(|d| d.late = [0, 0, 4].into());
-    assert!(
-        matches!(&report.outcome, RunOutcome::Faulted(f) if f.reason == FaultReason::LateTooLong { periods: 4 })
-    );
+    assert_eq!(fault(&report), &FaultReason::LateTooLong { periods: 4 });
     assert!(report.parked);
     assert_zeroed(&rig);
 }
@@ -115,10 +118,11 @@ fn too_many_late_periods_in_a_row_park() {
 #[test]
 fn a_park_error_parks() {
     let (report, rig) = fly(|d| d.failures = vec![(Call::Write, 30, Severity::Park)]);
-    let RunOutcome::Faulted(f) = &report.outcome else {
-        panic!("{:?}", report.outcome)
-    };
-    assert!(matches!(f.reason, FaultReason::Rig(_)), "{f}");
+    assert!(
+        matches!(fault(&report), FaultReason::Rig(_)),
+        "{:?}",
+        report.outcome
+    );
     assert!(report.parked && report.parking_periods > 0);
     assert_eq!(rig.inner().calls(Call::Park), 1);
     assert_zeroed(&rig);
@@ -127,10 +131,11 @@ fn a_park_error_parks() {
 #[test]
 fn a_stop_error_zeroes_the_outputs_without_a_parking_move() {
     let (report, rig) = fly(|d| d.failures = vec![(Call::Wait, 30, Severity::Stop)]);
-    let RunOutcome::Faulted(f) = &report.outcome else {
-        panic!("{:?}", report.outcome)
-    };
-    assert!(matches!(f.reason, FaultReason::RigStopped(_)), "{f}");
+    assert!(
+        matches!(fault(&report), FaultReason::RigStopped(_)),
+        "{:?}",
+        report.outcome
+    );
     assert!(!report.parked);
     assert_eq!(report.parking_periods, 0);
     assert_eq!(rig.inner().calls(Call::Park), 0);

@@ -129,7 +129,6 @@ fn run_and_check(
         controller,
         reference,
         &LoopConfig {
-            duration: 3.0,
             deadline: Some(TEST_DEADLINE),
             ..LoopConfig::new(3.0)
         },
@@ -383,7 +382,6 @@ fn run_with_sensor_fault(fault: SensorFault) -> (RunReport, Geometry) {
         &mut LegPd::new(&g),
         &heave(&g, 0.03),
         &LoopConfig {
-            duration: 3.0,
             deadline: Some(TEST_DEADLINE),
             ..LoopConfig::new(3.0)
         },
@@ -570,7 +568,6 @@ fn controller_panic_parks_the_rapier_plant_too() {
         &mut c,
         &heave(&g, 0.02),
         &LoopConfig {
-            duration: 1.0,
             deadline: Some(TEST_DEADLINE),
             ..LoopConfig::new(1.0)
         },

@@ -45,11 +45,6 @@ impl TruthLog {
             .map(|(t, _)| *t)
             .collect()
     }
-
-    /// Every entry so far, parking included.
-    pub fn all(&self) -> Vec<(PlantTruth, Lifecycle)> {
-        self.entries.borrow().clone()
-    }
 }
 
 impl TruthObserver for TruthLog {

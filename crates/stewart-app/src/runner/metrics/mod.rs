@@ -18,7 +18,7 @@
 //! | `recording` | null without a recording; else `records` handed to the recorder threads and `dropped` because their queues were full |
 //! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
 //! | `saturation_time_s` | time with any valve command saturated |
-//! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move), `realtime`, `jitter_us` (`p50`, `p99`, `max` of each period's start against its wall-clock deadline [µs], on a `--realtime` run; else null) |
+//! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move), `parking_s` (time spent parking), `realtime`, `jitter_us` (`p50`, `p99`, `max` of each period's start against its wall-clock deadline [µs], on a `--realtime` run; else null) |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `hydraulics` | null on the paper model; else `pump_saturated_s` (time at the pump's full flow), `peak_pump_flow_l_min`, `min_supply_pressure_mpa`, `peak_chamber_pressure_mpa` (gauge) |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
@@ -213,6 +213,7 @@ impl Metrics {
                 "retries": report.retries,
                 "worst_period_ms": report.worst_period * 1e3,
                 "parked": report.parked,
+                "parking_s": report.parking_periods as f64 * scenario.period,
                 "realtime": run.jitter.is_some(),
                 "jitter_us": run.jitter.map(|j| json!({
                     "p50": j.p50 * 1e6,

@@ -127,9 +127,18 @@ impl TruthObserver for TruthMetrics {
             self.hydraulic(t);
         }
         self.periods += 1;
+        self.peak_flow_demand = self
+            .peak_flow_demand
+            .max(t.legs.rate.abs().sum() * PISTON_AREA);
+        // The reference only where the window or the settling check needs it.
         let g = &self.geometry;
+        let in_window = t.time >= self.window_start;
+        let settling = self.settling.filter(|(end, _)| t.time >= *end);
+        if !in_window && settling.is_none() {
+            return;
+        }
         let desired_legs = self.trajectory.reference(g, t.time).leg[0];
-        if t.time >= self.window_start {
+        if in_window {
             let desired = self.trajectory.pose(g, t.time);
             for (i, stats) in self.legs.iter_mut().enumerate() {
                 stats.push(desired_legs[i] - t.legs.length[i]);
@@ -139,12 +148,7 @@ impl TruthObserver for TruthMetrics {
                 stats.push(value);
             }
         }
-        self.peak_flow_demand = self
-            .peak_flow_demand
-            .max(t.legs.rate.abs().sum() * PISTON_AREA);
-        if let Some((end, band)) = self.settling
-            && t.time >= end
-        {
+        if let Some((_, band)) = settling {
             self.settling_periods += 1;
             if (desired_legs - t.legs.length).amax() > band {
                 self.settling_last_out = self.settling_last_out.max(t.time);
