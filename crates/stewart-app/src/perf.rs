@@ -10,6 +10,7 @@ use stewart_control::trajectory::Trajectory;
 use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
 use stewart_model::geometry::Geometry;
 use stewart_model::kinematics::leg_lengths;
+use stewart_rig::description::RigDescription;
 use stewart_rig::prelude::*;
 use stewart_sim::actuator::hydraulic::HydraulicParameters;
 use stewart_sim::analytic::AnalyticSettings;
@@ -54,10 +55,16 @@ pub fn controller_case(g: &Geometry) -> ControllerCase {
 }
 
 /// The adaptive controller the benchmarks time, its stiffness estimates at
-/// 70% of the reference 40 MN/m.
+/// 70% of the reference rig's rated 40 MN/m.
 pub fn adaptive_controller(g: &Geometry) -> AdaptiveBackstepping {
     let theta = InertialParameters::from_geometry(g).theta;
-    let initial = Estimates::uniform(theta, 2.8e7, 20.0, 4000.0);
+    let r = RigDescription::reference().rating;
+    let initial = Estimates::uniform(
+        theta,
+        0.7 * r.leg_stiffness,
+        r.actuator_inertia,
+        r.actuator_damping,
+    );
     AdaptiveBackstepping::new(
         g.clone(),
         AdaptiveGains::default(),
@@ -187,7 +194,8 @@ impl PlantPeriod {
             }
             SimulatedRig::RapierHydraulic(_) | SimulatedRig::AnalyticHydraulic(_) => {
                 let valve = HydraulicParameters::reference().valve;
-                0.01 * valve.rated_current / valve.amplifier_gain
+                let amperes_per_volt = RigDescription::reference().valve[0].si_per_volt;
+                0.01 * valve.rated_current / amperes_per_volt
             }
         };
         rig.configure()?;

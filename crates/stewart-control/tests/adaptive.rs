@@ -22,13 +22,12 @@ use stewart_control::trajectory::Trajectory;
 use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
 use stewart_model::geometry::Geometry;
 use stewart_model::inertia::MassProperties;
+use stewart_rig::description::RigDescription;
 use stewart_rig::prelude::*;
-use stewart_sim::actuator::PaperActuatorParameters;
 use stewart_sim::rapier::RapierSettings;
 use stewart_sim::rig::{MechanicsChoice, SimRigBuilder, TruthLog};
-use stewart_sim::sensors::SensorSettings;
+use stewart_sim::sensors::DEFAULT_NOISE_VOLTS;
 
-const NOMINAL_STIFFNESS: f64 = 4.0e7;
 const NEWTONS_PER_VOLT: f64 = 1000.0;
 
 fn rig() -> Geometry {
@@ -141,12 +140,12 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer, noise_vol
 fn adaptive_backstepping_beats_both_baselines_on_table2() {
     let g = rig();
     let empty = without_payload(&g);
-    let actuator = PaperActuatorParameters::default();
+    let actuator = RigDescription::reference().rating;
     let initial = Estimates::uniform(
         InertialParameters::from_geometry(&empty).theta,
-        0.7 * NOMINAL_STIFFNESS,
-        actuator.inertia,
-        actuator.damping,
+        0.7 * actuator.leg_stiffness,
+        actuator.actuator_inertia,
+        actuator.actuator_damping,
     );
     let gains = AdaptiveGains::default();
     let rated = InertialParameters::from_geometry(&g).theta;
@@ -158,7 +157,7 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
         lowest_stiffness: f64::INFINITY,
         largest_mass: 0.0,
     };
-    let noise = SensorSettings::for_stroke(0.0, 1.0).noise_volts;
+    let noise = DEFAULT_NOISE_VOLTS;
     let a = fly(&mut adaptive, &mut extremes, noise);
     let nominal = || RigidBodyModel::new(empty.clone());
     let p = fly(

@@ -9,7 +9,9 @@
 //! simulator.
 #![warn(missing_docs)]
 
+pub mod channels;
 pub mod controller;
+pub mod description;
 pub mod dummy;
 pub mod lifecycle;
 pub mod offload;

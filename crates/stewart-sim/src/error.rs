@@ -30,4 +30,8 @@ pub enum SimError {
         /// What it must be.
         why: &'static str,
     },
+    /// The rig description does not fit the plant, e.g. a length channel
+    /// whose range falls short of the model's stroke.
+    #[error("{0}")]
+    RigDescription(String),
 }

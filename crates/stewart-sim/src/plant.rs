@@ -142,13 +142,15 @@ impl<M: Mechanics> Plant<M, HydraulicActuators> {
             &mechanics.legs().length,
             &forces,
         )?;
-        let pressure_sensors = PressureSensors::new(sensors.seed ^ 0x5eed, sensors.noise_volts);
+        let pressure_sensors = sensors.pressure.map(|channels| {
+            PressureSensors::new(sensors.seed ^ 0x5eed, sensors.noise_volts, channels)
+        });
         Ok((
             Self {
                 mechanics,
                 actuators,
                 sensors: LegSensors::new(sensors)?,
-                pressure_sensors: Some(pressure_sensors),
+                pressure_sensors,
                 period,
                 time: 0.0,
             },

@@ -7,6 +7,7 @@ use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::kinematics::ForwardKinematics;
 use stewart_model::pose::Pose;
+use stewart_rig::description::RigDescription;
 use stewart_sim::actuator::hydraulic::oil::ATMOSPHERIC_PRESSURE;
 use stewart_sim::actuator::hydraulic::paper::paper_equivalent;
 use stewart_sim::actuator::hydraulic::{HydraulicActuators, HydraulicParameters};
@@ -26,7 +27,7 @@ fn plant<M: Mechanics>(
     g: &Geometry,
     parameters: HydraulicParameters,
 ) -> (HydraulicPlant<M>, Vector6<f64>) {
-    let sensors = SensorSettings::for_stroke(g.legs[0].length_min, g.legs[0].length_max);
+    let sensors = SensorSettings::for_rig(&RigDescription::reference());
     HydraulicPlant::settled_hydraulic(mechanics, g, parameters, sensors, PERIOD).unwrap()
 }
 

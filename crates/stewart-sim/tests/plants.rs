@@ -9,7 +9,7 @@ use stewart_model::geometry::Geometry;
 use stewart_model::kinematics::ForwardKinematics;
 use stewart_model::pose::Pose;
 use stewart_model::workspace::{boundary_along, single_axis_excursions};
-use stewart_sim::actuator::PaperActuatorParameters;
+use stewart_rig::description::RigDescription;
 use stewart_sim::analytic::{AnalyticMechanics, AnalyticSettings};
 use stewart_sim::mechanics::{LegDrive, Mechanics};
 use stewart_sim::rapier::{RapierMechanics, RapierSettings};
@@ -107,7 +107,7 @@ fn locked_actuators_hold_the_500_kg_payload_at_neutral_without_drift_for_60_s() 
         .inverse_dynamics(&g.neutral_pose, &still(), &Vector6::zeros())
         .unwrap();
     let q_eq = stewart_model::kinematics::leg_lengths(&g, &g.neutral_pose);
-    let stiffness = PaperActuatorParameters::default().stiffness;
+    let stiffness = RigDescription::reference().rating.leg_stiffness;
     let drive = LegDrive::spring(
         Vector6::zeros(),
         Vector6::repeat(stiffness),
@@ -158,7 +158,7 @@ fn ring_compliance_modes<M: Mechanics>(label: &str, substeps: usize, make: impl 
     // 0.25 ms), and no more may show.
     let g = rig();
     let model = RigidBodyModel::new(g.clone());
-    let stiffness = PaperActuatorParameters::default().stiffness;
+    let stiffness = RigDescription::reference().rating.leg_stiffness;
     let equilibrium = g.neutral_pose;
     let f_eq = model
         .inverse_dynamics(&equilibrium, &still(), &Vector6::zeros())

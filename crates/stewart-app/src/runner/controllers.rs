@@ -6,7 +6,6 @@ use stewart_control::pid::LegPid;
 use stewart_model::dynamics::{InertialParameters, RigidBodyModel};
 use stewart_model::inertia::MassProperties;
 use stewart_rig::controller::Controller;
-use stewart_sim::actuator::PaperActuatorParameters;
 
 use crate::scenario::{ControllerKind, Scenario};
 
@@ -30,12 +29,13 @@ pub fn controller_for(scenario: &Scenario) -> Box<dyn Controller> {
             scenario.newtons_per_volt,
         )),
         ControllerKind::AdaptiveBackstepping => {
-            let actuator = PaperActuatorParameters::default();
+            // The rig's rated actuator figures, from its description.
+            let rating = &scenario.rig.rating;
             let initial = Estimates::uniform(
                 nominal.parameters().theta,
-                actuator.stiffness * scenario.stiffness_estimate_factor,
-                actuator.inertia,
-                actuator.damping,
+                rating.leg_stiffness * scenario.stiffness_estimate_factor,
+                rating.actuator_inertia,
+                rating.actuator_damping,
             );
             // Adaptation rates scale with the rig's rated parameters (its model
             // file's own payload), not with the scenario's true one.

@@ -17,10 +17,14 @@ pub fn rig_builder(scenario: &Scenario) -> SimRigBuilder {
         MechanicsKind::Analytic => MechanicsChoice::Analytic(AnalyticSettings::default()),
     };
     let actuators = match &scenario.actuator {
-        ActuatorKind::Paper => ActuatorChoice::Paper([PaperActuatorParameters::default(); 6]),
+        // The simulated paper actuators are built exactly to the rig's rating.
+        ActuatorKind::Paper => {
+            ActuatorChoice::Paper([PaperActuatorParameters::rated(&scenario.rig.rating); 6])
+        }
         ActuatorKind::Hydraulic(parameters) => ActuatorChoice::Hydraulic(parameters.clone()),
     };
     SimRigBuilder::new(g)
+        .rig(scenario.rig.clone())
         .start_at(scenario.trajectory.pose(g, 0.0))
         .mechanics(mechanics)
         .actuators(actuators)

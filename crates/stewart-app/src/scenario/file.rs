@@ -79,6 +79,11 @@ pub struct PlantSection {
     /// URDF path, relative to the scenario file; the reference rig if absent.
     #[serde(default)]
     pub model: Option<String>,
+    /// Rig description (cards, channels, calibration, rating), relative to
+    /// the scenario file; the reference rig's `models/reference-rig.toml`
+    /// if absent.
+    #[serde(default)]
+    pub rig: Option<String>,
     /// Control period [ms]. Default 1.
     #[serde(default = "default_period")]
     pub period_ms: f64,

@@ -25,6 +25,7 @@ use stewart_control::adaptive::AdaptiveGains;
 use stewart_control::pid::PidGains;
 use stewart_control::trajectory::Trajectory;
 use stewart_model::geometry::Geometry;
+use stewart_rig::description::RigDescription;
 
 use crate::model::ModelSource;
 pub use controller::ControllerKind;
@@ -58,6 +59,8 @@ pub struct Scenario {
     pub actuator: ActuatorKind,
     /// Control period [s].
     pub period: f64,
+    /// The rig's cards, channels, calibration and actuator rating.
+    pub rig: RigDescription,
     /// Whether the controller knows the payload.
     pub payload_known: bool,
     /// The reference.
@@ -120,6 +123,12 @@ impl Scenario {
         };
         let rated_geometry = model.load()?;
         let urdf = model.urdf_text()?;
+        let rig = plant::rig(
+            p,
+            &raw.plant,
+            &rated_geometry.lengths_min(),
+            &rated_geometry.lengths_max(),
+        )?;
         let mut geometry = rated_geometry.clone();
         let payload_known = payload::apply(p, &mut geometry, raw.payload.as_ref())?;
         let trajectory = trajectory::parse(p, &raw.trajectory, duration)?;
@@ -146,6 +155,7 @@ impl Scenario {
             mechanics,
             actuator,
             period,
+            rig,
             payload_known,
             trajectory,
             controller: control.kind,

@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use anyhow::Result;
+use stewart_rig::description::RigDescription;
 use stewart_sim::actuator::hydraulic::HydraulicParameters;
 
 use super::checks::{bad, positive};
@@ -70,6 +71,29 @@ pub(super) fn parse(p: &Path, plant: &PlantSection) -> Result<(MechanicsKind, Ac
         ));
     }
     Ok((mechanics, actuator, period))
+}
+
+/// The rig description `[plant]` names, checked against the model's
+/// stroke (`length_min`, `length_max` [m] per leg).
+pub(super) fn rig(
+    path: &Path,
+    plant: &PlantSection,
+    length_min: &[f64; 6],
+    length_max: &[f64; 6],
+) -> Result<RigDescription> {
+    let rig = match &plant.rig {
+        Some(name) => {
+            let file = path.parent().unwrap_or(Path::new(".")).join(name);
+            RigDescription::load(&file)
+                .map_err(|e| bad(path, "plant.rig", format!("{name:?}"), &e.to_string()))?
+        }
+        None => RigDescription::reference(),
+    };
+    rig.check_stroke(length_min, length_max).map_err(|e| {
+        let name = plant.rig.as_deref().unwrap_or("models/reference-rig.toml");
+        bad(path, "plant.rig", format!("{name:?}"), &e.to_string())
+    })?;
+    Ok(rig)
 }
 
 /// The hydraulic parameters `[plant]` names, with its oil temperature.

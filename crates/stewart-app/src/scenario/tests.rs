@@ -170,3 +170,49 @@ fn a_pose_file_must_cover_the_run_and_be_named() {
     );
     assert!(e.contains("field `trajectory.file` = missing"), "{e}");
 }
+
+#[test]
+fn a_rig_file_is_read_and_must_span_the_stroke() {
+    let reference = include_str!("../../../../models/reference-rig.toml");
+    let dir = std::env::temp_dir().join(format!("stewart-rig-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let with_rig = SHORT_SINE.replace(
+        "mechanics = \"analytic\"",
+        "mechanics = \"analytic\"\nrig = \"rig.toml\"",
+    );
+    let scenario = dir.join("short.toml");
+    let rig = dir.join("rig.toml");
+    std::fs::write(
+        &rig,
+        reference.replace(
+            "leg_stiffness_n_per_m = 4.0e7",
+            "leg_stiffness_n_per_m = 3.0e7",
+        ),
+    )
+    .unwrap();
+    let s = Scenario::parse(&scenario, &with_rig).unwrap();
+    assert_eq!(s.rig.rating.leg_stiffness, 3.0e7);
+    assert!(s.rig.source.ends_with("rig.toml"));
+    // A 2 mm shorter span on each side leaves the end stops unseen.
+    std::fs::write(
+        &rig,
+        reference.replace("per_volt = 0.0112773835", "per_volt = 0.0110773835"),
+    )
+    .unwrap();
+    let e = format!("{:#}", Scenario::parse(&scenario, &with_rig).unwrap_err());
+    assert!(
+        e.contains("short.toml")
+            && e.contains("plant.rig")
+            && e.contains("leg_length (leg 1)")
+            && e.contains("must span the model's stroke"),
+        "{e}"
+    );
+    std::fs::write(
+        &rig,
+        reference.replace("kind = \"pcl726\"", "kind = \"pcl727\""),
+    )
+    .unwrap();
+    let e = format!("{:#}", Scenario::parse(&scenario, &with_rig).unwrap_err());
+    assert!(e.contains("card[0].kind = \"pcl727\""), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -2,36 +2,37 @@
 //! with the leg force `K z1`, `z1 = qm − q` (eq. 1a's right-hand side).
 
 use nalgebra::{Matrix2, Vector2, Vector6};
+use stewart_rig::description::ActuatorRating;
 
 use super::Actuators;
 use super::hydraulic::{HydraulicFault, HydraulicTruth};
 use crate::error::SimError;
 use crate::mechanics::{LegDrive, LegMotion};
 
-/// Per-leg parameters of eq. (1b). Defaults are the reference rig's, derived
-/// in `models/README.md` from the hydraulic leg at mid-stroke.
+/// Per-leg parameters of eq. (1b), the simulated plant's truth. A plant
+/// built to its rig's rating takes them from [`PaperActuatorParameters::rated`];
+/// the reference rig's rating (4.0e7 N/m, 20 kg, 4000 N·s/m) is derived in
+/// `models/README.md` from the hydraulic leg at mid-stroke.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PaperActuatorParameters {
-    /// Leg stiffness `K` [N/m]. Default 4.0e7, the hydraulic stiffness
-    /// `β (A₁²/V₁ + A₂²/V₂)` of a 63/36 mm cylinder at mid-stroke with β = 1 GPa.
+    /// Leg stiffness `K` [N/m].
     pub stiffness: f64,
-    /// Actuator-side inertia `Jm` [kg]. Default 20.
+    /// Actuator-side inertia `Jm` [kg].
     pub inertia: f64,
-    /// Actuator-side damping `Bm` [N·s/m]. Default 4000.
+    /// Actuator-side damping `Bm` [N·s/m].
     pub damping: f64,
 }
 
-impl Default for PaperActuatorParameters {
-    fn default() -> Self {
+impl PaperActuatorParameters {
+    /// An actuator exactly as `rating` says.
+    pub fn rated(rating: &ActuatorRating) -> Self {
         Self {
-            stiffness: 4.0e7,
-            inertia: 20.0,
-            damping: 4000.0,
+            stiffness: rating.leg_stiffness,
+            inertia: rating.actuator_inertia,
+            damping: rating.actuator_damping,
         }
     }
-}
 
-impl PaperActuatorParameters {
     /// Checks every field is finite and positive.
     ///
     /// # Errors
@@ -197,7 +198,9 @@ mod tests {
 
     #[test]
     fn exact_step_matches_a_fine_explicit_integration() {
-        let p = PaperActuatorParameters::default();
+        let p = PaperActuatorParameters::rated(
+            &stewart_rig::description::RigDescription::reference().rating,
+        );
         let q = Vector6::repeat(0.6);
         let mut exact = PaperActuator::holding([p; 6], &q, &Vector6::repeat(1000.0)).unwrap();
         let mut fine = exact.clone();
@@ -234,7 +237,9 @@ mod tests {
     fn non_positive_parameters_are_rejected() {
         let bad = PaperActuatorParameters {
             inertia: 0.0,
-            ..Default::default()
+            ..PaperActuatorParameters::rated(
+                &stewart_rig::description::RigDescription::reference().rating,
+            )
         };
         let e = PaperActuator::holding([bad; 6], &Vector6::zeros(), &Vector6::zeros()).unwrap_err();
         assert!(e.to_string().contains("inertia = 0"), "{e}");

@@ -5,6 +5,7 @@
 use nalgebra::Vector6;
 use stewart_model::geometry::Geometry;
 use stewart_model::pose::Pose;
+use stewart_rig::description::RigDescription;
 use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Tick};
 use stewart_rig::sample::{SensorSample, ValveCommand};
 use stewart_rig::supervisor::{SafetyConfig, Supervisor};
@@ -37,11 +38,11 @@ pub enum ActuatorChoice {
 }
 
 /// A supervised simulated rig in the making. Defaults: analytic mechanics,
-/// the paper's actuators with the reference parameters, the sensors of
-/// [`SensorSettings::for_stroke`] over the first leg's stroke, a 1 ms
-/// period, the start at the neutral pose, 1000 N/V on the paper actuators
-/// (the hydraulic legs take their amplifier gain from their parameters),
-/// [`SafetyConfig::default`].
+/// the paper's actuators with the reference parameters, the reference rig's
+/// description ([`RigDescription::reference`]: its sensor channels, its D/A
+/// span, its valve amplifiers on the hydraulic legs) with the sensor
+/// defaults of [`SensorSettings::for_rig`], a 1 ms period, the start at the
+/// neutral pose, 1000 N/V on the paper actuators, [`SafetyConfig::default`].
 #[must_use]
 #[derive(Debug, Clone)]
 pub struct SimRigBuilder {
@@ -49,6 +50,7 @@ pub struct SimRigBuilder {
     start: Pose,
     mechanics: MechanicsChoice,
     actuators: ActuatorChoice,
+    rig: RigDescription,
     sensors: SensorSettings,
     period: f64,
     newtons_per_volt: f64,
@@ -58,13 +60,14 @@ pub struct SimRigBuilder {
 impl SimRigBuilder {
     /// A builder for the rig `geometry` (the plant's true payload in it).
     pub fn new(geometry: &Geometry) -> Self {
-        let leg = &geometry.legs[0];
+        let rig = RigDescription::reference();
         Self {
             geometry: geometry.clone(),
             start: geometry.neutral_pose,
             mechanics: MechanicsChoice::Analytic(AnalyticSettings::default()),
-            actuators: ActuatorChoice::Paper([PaperActuatorParameters::default(); 6]),
-            sensors: SensorSettings::for_stroke(leg.length_min, leg.length_max),
+            actuators: ActuatorChoice::Paper([PaperActuatorParameters::rated(&rig.rating); 6]),
+            sensors: SensorSettings::for_rig(&rig),
+            rig,
             period: 1e-3,
             newtons_per_volt: 1000.0,
             safety: SafetyConfig::default(),
@@ -83,7 +86,18 @@ impl SimRigBuilder {
         self
     }
 
-    /// The sensor chain's settings.
+    /// The rig's cards and channels: the sensors' channels, the D/A span and
+    /// the valve amplifiers come from it (noise, delay, dropout and seed
+    /// stay as set).
+    pub fn rig(mut self, rig: RigDescription) -> Self {
+        self.sensors.length = rig.leg_length;
+        self.sensors.rate = rig.leg_rate;
+        self.sensors.pressure = rig.pressure;
+        self.rig = rig;
+        self
+    }
+
+    /// The sensor chain's settings, channels included.
     pub fn sensors(mut self, sensors: SensorSettings) -> Self {
         self.sensors = sensors;
         self
@@ -126,27 +140,37 @@ impl SimRigBuilder {
     /// hydraulic supply cannot hold.
     pub fn build_unsupervised(self) -> Result<SimulatedRig, SimError> {
         let g = &self.geometry;
+        self.rig
+            .check_stroke(&g.lengths_min(), &g.lengths_max())
+            .map_err(|e| SimError::RigDescription(e.to_string()))?;
         let (pose, sensors, period) = (&self.start, self.sensors, self.period);
+        let max_volts = self.rig.max_valve_volts();
+        let paper_gain = Vector6::repeat(self.newtons_per_volt);
+        let valve_gain = Vector6::from_fn(|i, _| self.rig.valve[i].si_per_volt);
         Ok(match (self.mechanics, self.actuators) {
             (MechanicsChoice::Rapier(s), ActuatorChoice::Paper(p)) => {
                 let plant =
                     Plant::settled(RapierMechanics::at_pose(g, pose, s), g, p, sensors, period)?;
-                SimulatedRig::RapierPaper(Box::new(paper_rig(plant, g, self.newtons_per_volt)))
+                SimulatedRig::RapierPaper(Box::new(paper_rig(plant, g, paper_gain, max_volts)))
             }
             (MechanicsChoice::Analytic(s), ActuatorChoice::Paper(p)) => {
                 let mechanics = AnalyticMechanics::at_pose(g, pose, s);
                 let plant = Plant::settled(mechanics, g, p, sensors, period)?;
-                SimulatedRig::AnalyticPaper(Box::new(paper_rig(plant, g, self.newtons_per_volt)))
+                SimulatedRig::AnalyticPaper(Box::new(paper_rig(plant, g, paper_gain, max_volts)))
             }
             (MechanicsChoice::Rapier(s), ActuatorChoice::Hydraulic(h)) => {
                 let mechanics = RapierMechanics::at_pose(g, pose, s);
                 let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
-                SimulatedRig::RapierHydraulic(Box::new(hydraulic_rig(plant, g, &hold)))
+                SimulatedRig::RapierHydraulic(Box::new(hydraulic_rig(
+                    plant, g, &hold, valve_gain, max_volts,
+                )))
             }
             (MechanicsChoice::Analytic(s), ActuatorChoice::Hydraulic(h)) => {
                 let mechanics = AnalyticMechanics::at_pose(g, pose, s);
                 let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
-                SimulatedRig::AnalyticHydraulic(Box::new(hydraulic_rig(plant, g, &hold)))
+                SimulatedRig::AnalyticHydraulic(Box::new(hydraulic_rig(
+                    plant, g, &hold, valve_gain, max_volts,
+                )))
             }
         })
     }
@@ -164,10 +188,11 @@ impl SimRigBuilder {
 fn paper_rig<M: crate::mechanics::Mechanics>(
     plant: Plant<M, PaperActuator>,
     g: &Geometry,
-    newtons_per_volt: f64,
+    newtons_per_volt: Vector6<f64>,
+    max_volts: f64,
 ) -> SimRig<M, PaperActuator> {
     let hold = plant.truth().leg_forces;
-    let mut rig = SimRig::new(plant, g, newtons_per_volt);
+    let mut rig = SimRig::new(plant, g, newtons_per_volt, max_volts);
     rig.hold_input = hold;
     rig
 }
@@ -176,9 +201,10 @@ fn hydraulic_rig<M: crate::mechanics::Mechanics>(
     plant: Plant<M, HydraulicActuators>,
     g: &Geometry,
     hold: &Vector6<f64>,
+    amperes_per_volt: Vector6<f64>,
+    max_volts: f64,
 ) -> SimRig<M, HydraulicActuators> {
-    let gain = plant.actuators().parameters().valve.amplifier_gain;
-    let mut rig = SimRig::new(plant, g, gain);
+    let mut rig = SimRig::new(plant, g, amperes_per_volt, max_volts);
     rig.hold_input = *hold;
     rig
 }

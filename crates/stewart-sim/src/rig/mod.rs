@@ -32,15 +32,14 @@ pub enum PlantFault {
     Hydraulic(HydraulicFault),
 }
 
-/// Full scale of the D/A [V].
-pub const MAX_VOLTS: f64 = 10.0;
-
-/// A simulated plant as a rig. The amplifier maps volts to the actuators'
-/// input by `input_per_volt`: `τ` [N/V] on the paper model, valve current
-/// [A/V] on the hydraulic legs.
+/// A simulated plant as a rig. The amplifier maps each leg's volts to its
+/// actuator's input by `input_per_volt`: `τ` [N/V] on the paper model, valve
+/// current [A/V] on the hydraulic legs (the rig description's valve
+/// channels).
 pub struct SimRig<M: Mechanics, A: Actuators = PaperActuator> {
     plant: Plant<M, A>,
-    input_per_volt: f64,
+    input_per_volt: Vector6<f64>,
+    max_volts: f64,
     command: Vector6<f64>,
     state: Lifecycle,
     length_min: [f64; 6],
@@ -56,11 +55,19 @@ pub struct SimRig<M: Mechanics, A: Actuators = PaperActuator> {
 }
 
 impl<M: Mechanics, A: Actuators> SimRig<M, A> {
-    /// The rig around `plant`, for the rig `geometry`.
-    pub fn new(plant: Plant<M, A>, geometry: &Geometry, input_per_volt: f64) -> Self {
+    /// The rig around `plant`, for the rig `geometry`, its amplifiers'
+    /// gains `input_per_volt` [N/V or A/V per leg] and a D/A that puts out
+    /// up to ±`max_volts` [V].
+    pub fn new(
+        plant: Plant<M, A>,
+        geometry: &Geometry,
+        input_per_volt: Vector6<f64>,
+        max_volts: f64,
+    ) -> Self {
         Self {
             plant,
             input_per_volt,
+            max_volts,
             command: Vector6::zeros(),
             state: Lifecycle::Unconfigured,
             length_min: geometry.lengths_min(),
@@ -115,7 +122,7 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
     /// not made by [`SimRigBuilder`].
     pub fn hold_command(&self) -> ValveCommand {
         ValveCommand {
-            volts: self.hold_input / self.input_per_volt,
+            volts: self.hold_input.component_div(&self.input_per_volt),
         }
     }
 
@@ -124,9 +131,9 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
         self.plant.sensors_mut().inject(fault);
     }
 
-    /// The amplifier gain: [N/V] on the paper model, [A/V] on the hydraulic
-    /// legs.
-    pub fn input_per_volt(&self) -> f64 {
+    /// The amplifier gain per leg: [N/V] on the paper model, [A/V] on the
+    /// hydraulic legs.
+    pub fn input_per_volt(&self) -> Vector6<f64> {
         self.input_per_volt
     }
 
@@ -149,7 +156,7 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
             period: self.plant.period(),
             length_min: self.length_min,
             length_max: self.length_max,
-            max_volts: MAX_VOLTS,
+            max_volts: self.max_volts,
         }
     }
 
@@ -199,7 +206,7 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
 
     fn wait(&mut self) -> Result<Tick, RigError> {
         self.next(Call::Wait)?;
-        let input = self.command * self.input_per_volt;
+        let input = self.command.component_mul(&self.input_per_volt);
         self.plant.step(&input).map_err(|e| RigError::Hardware {
             message: e.to_string(),
             severity: Severity::Stop,

@@ -1,32 +1,30 @@
 //! The rig's leg sensors as the A/D card sees them: a position and a velocity
-//! transducer per leg, each on a 12-bit channel over ±10 V, with noise, delay
-//! and dropout.
+//! transducer per leg, each on the channel the rig description gives it
+//! (range, resolution, calibration), with noise, delay and dropout.
 
 use std::collections::VecDeque;
 
 use nalgebra::Vector6;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use stewart_rig::channels::AnalogChannel;
+use stewart_rig::description::{PressureChannels, RigDescription};
 
 use crate::error::SimError;
 use crate::mechanics::LegMotion;
 
-/// Full scale of the A/D channels: ±10 V.
-pub const FULL_SCALE_VOLTS: f64 = 10.0;
-/// Resolution of the A/D: 12 bits.
-pub const COUNTS: u32 = 4096;
-
-/// Sensor settings, shared by the six legs.
+/// Sensor settings: the rig's channels and what the simulation adds to them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SensorSettings {
-    /// Leg length at −10 V [m] (the shortest leg).
-    pub length_at_min: f64,
-    /// Leg length at +10 V [m] (the longest leg).
-    pub length_at_max: f64,
-    /// Leg rate at ±10 V [m/s]. Default 0.5.
-    pub rate_full_scale: f64,
+    /// The leg length channels [m], legs 1…6.
+    pub length: [AnalogChannel; 6],
+    /// The leg rate channels [m/s], legs 1…6.
+    pub rate: [AnalogChannel; 6],
+    /// The pressure channels [Pa], where the rig has them (read on
+    /// hydraulic plants only).
+    pub pressure: Option<PressureChannels>,
     /// Standard deviation of the voltage noise on each channel [V]. Default
-    /// 0.005 (about one count).
+    /// 0.005 (about one count on ±10 V).
     pub noise_volts: f64,
     /// Transport delay in samples. Default 0.
     pub delay_samples: usize,
@@ -37,15 +35,17 @@ pub struct SensorSettings {
     pub seed: u64,
 }
 
+/// The default noise on every channel [V].
+pub const DEFAULT_NOISE_VOLTS: f64 = 0.005;
+
 impl SensorSettings {
-    /// Settings with the stroke `[length_min, length_max]` [m] mapped onto ±10 V
-    /// and the documented defaults elsewhere.
-    pub fn for_stroke(length_min: f64, length_max: f64) -> Self {
+    /// The channels of `rig`, with the documented defaults elsewhere.
+    pub fn for_rig(rig: &RigDescription) -> Self {
         Self {
-            length_at_min: length_min,
-            length_at_max: length_max,
-            rate_full_scale: 0.5,
-            noise_volts: 0.005,
+            length: rig.leg_length,
+            rate: rig.leg_rate,
+            pressure: rig.pressure,
+            noise_volts: DEFAULT_NOISE_VOLTS,
             delay_samples: 0,
             dropout_probability: 0.0,
             seed: 0,
@@ -58,20 +58,6 @@ impl SensorSettings {
     /// [`SimError::BadParameter`] naming the field.
     pub fn validate(&self) -> Result<(), SimError> {
         let bad = |field, value, why| Err(SimError::BadParameter { field, value, why });
-        if self.length_at_max.is_nan() || self.length_at_max <= self.length_at_min {
-            return bad(
-                "length_at_max",
-                self.length_at_max,
-                "must exceed length_at_min",
-            );
-        }
-        if !(self.rate_full_scale.is_finite() && self.rate_full_scale > 0.0) {
-            return bad(
-                "rate_full_scale",
-                self.rate_full_scale,
-                "must be finite and positive",
-            );
-        }
         if !(self.noise_volts.is_finite() && self.noise_volts >= 0.0) {
             return bad("noise_volts", self.noise_volts, "must be finite and ≥ 0");
         }
@@ -93,7 +79,7 @@ pub struct LegSample {
     pub length: Vector6<f64>,
     /// Measured leg rates [m/s].
     pub rate: Vector6<f64>,
-    /// Raw A/D counts of the length channels (0…4095).
+    /// Raw A/D counts of the length channels (0 … 2^bits − 1).
     pub length_counts: [u16; 6],
     /// True where this sample was lost and the previous one is repeated.
     pub dropped: [bool; 6],
@@ -124,7 +110,7 @@ pub enum SensorFault {
     },
 }
 
-/// The sensor chain: transducer → noise → delay → 12-bit A/D → dropout.
+/// The sensor chain: transducer → noise → delay → A/D → dropout.
 #[derive(Debug, Clone)]
 pub struct LegSensors {
     faults: Vec<SensorFault>,
@@ -132,17 +118,6 @@ pub struct LegSensors {
     rng: ChaCha8Rng,
     pipeline: VecDeque<LegMotion>,
     last: Option<LegSample>,
-}
-
-/// Volts → counts of a 12-bit converter over ±10 V, saturating.
-pub fn volts_to_counts(volts: f64) -> u16 {
-    let x = ((volts + FULL_SCALE_VOLTS) / (2.0 * FULL_SCALE_VOLTS) * COUNTS as f64).floor();
-    x.clamp(0.0, (COUNTS - 1) as f64) as u16
-}
-
-/// Counts → volts at the centre of the count's interval.
-pub fn counts_to_volts(counts: u16) -> f64 {
-    (counts as f64 + 0.5) / COUNTS as f64 * 2.0 * FULL_SCALE_VOLTS - FULL_SCALE_VOLTS
 }
 
 impl LegSensors {
@@ -186,7 +161,6 @@ impl LegSensors {
         }
         let seen = *self.pipeline.front().expect("just pushed");
         let s = self.settings;
-        let span = s.length_at_max - s.length_at_min;
         let mut out = LegSample {
             length: Vector6::zeros(),
             rate: Vector6::zeros(),
@@ -203,16 +177,13 @@ impl LegSensors {
                 out.dropped[i] = true;
                 continue;
             }
-            let volts = -FULL_SCALE_VOLTS
-                + 2.0 * FULL_SCALE_VOLTS * (seen.length[i] - s.length_at_min) / span;
-            let counts = volts_to_counts(volts + s.noise_volts * self.gaussian());
+            let (length, rate) = (&s.length[i], &s.rate[i]);
+            let volts = length.volts_of_si(seen.length[i]);
+            let counts = length.volts_to_counts(volts + s.noise_volts * self.gaussian());
             out.length_counts[i] = counts;
-            out.length[i] = s.length_at_min
-                + (counts_to_volts(counts) + FULL_SCALE_VOLTS) / (2.0 * FULL_SCALE_VOLTS) * span;
-            let rate_volts = seen.rate[i] / s.rate_full_scale * FULL_SCALE_VOLTS
-                + s.noise_volts * self.gaussian();
-            out.rate[i] =
-                counts_to_volts(volts_to_counts(rate_volts)) / FULL_SCALE_VOLTS * s.rate_full_scale;
+            out.length[i] = length.si_of_counts(counts);
+            let rate_volts = rate.volts_of_si(seen.rate[i]) + s.noise_volts * self.gaussian();
+            out.rate[i] = rate.si_of_counts(rate.volts_to_counts(rate_volts));
         }
         for fault in &mut self.faults {
             let repeat = |out: &mut LegSample, leg: usize| {
@@ -243,6 +214,17 @@ impl LegSensors {
 mod tests {
     use super::*;
 
+    /// The reference rig's channels with the length channels over
+    /// `[min, max]` [m] on ±10 V.
+    fn over_stroke(min: f64, max: f64) -> SensorSettings {
+        let mut s = SensorSettings::for_rig(&RigDescription::reference());
+        for c in &mut s.length {
+            c.offset = 0.5 * (min + max);
+            c.si_per_volt = (max - min) / 20.0;
+        }
+        s
+    }
+
     fn motion(length: f64, rate: f64) -> LegMotion {
         LegMotion {
             length: Vector6::repeat(length),
@@ -254,10 +236,10 @@ mod tests {
     fn quantisation_error_is_at_most_half_a_count() {
         let settings = SensorSettings {
             noise_volts: 0.0,
-            ..SensorSettings::for_stroke(0.5, 0.75)
+            ..over_stroke(0.5, 0.75)
         };
         let mut s = LegSensors::new(settings).unwrap();
-        let lsb = 0.25 / COUNTS as f64;
+        let lsb = 0.25 / 4096.0;
         for k in 0..1000 {
             let l = 0.5 + 0.25 * k as f64 / 1000.0;
             let m = s.sample(&motion(l, 0.1));
@@ -267,15 +249,15 @@ mod tests {
                 m.length[0]
             );
         }
-        assert_eq!(volts_to_counts(-20.0), 0);
-        assert_eq!(volts_to_counts(20.0), 4095);
+        assert_eq!(s.sample(&motion(0.4, 0.0)).length_counts[0], 0);
+        assert_eq!(s.sample(&motion(0.8, 0.0)).length_counts[0], 4095);
     }
 
     #[test]
     fn injected_dropout_lasts_its_samples() {
         let settings = SensorSettings {
             noise_volts: 0.0,
-            ..SensorSettings::for_stroke(0.5, 0.75)
+            ..over_stroke(0.5, 0.75)
         };
         let mut s = LegSensors::new(settings).unwrap();
         s.sample(&motion(0.6, 0.0));
@@ -291,7 +273,7 @@ mod tests {
         let settings = SensorSettings {
             noise_volts: 0.0,
             delay_samples: 3,
-            ..SensorSettings::for_stroke(0.5, 0.75)
+            ..over_stroke(0.5, 0.75)
         };
         let mut s = LegSensors::new(settings).unwrap();
         let readings: Vec<f64> = (0..8)
@@ -300,7 +282,7 @@ mod tests {
         assert!((readings[7] - 0.54).abs() < 1e-4, "{readings:?}");
         let settings = SensorSettings {
             dropout_probability: 1.0,
-            ..SensorSettings::for_stroke(0.5, 0.75)
+            ..over_stroke(0.5, 0.75)
         };
         let mut s = LegSensors::new(settings).unwrap();
         let first = s.sample(&motion(0.6, 0.0));

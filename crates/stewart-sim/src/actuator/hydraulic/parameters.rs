@@ -113,7 +113,6 @@ struct FrictionFile {
 #[serde(deny_unknown_fields)]
 struct ValveFile {
     rated_current_ma: f64,
-    amplifier_ma_per_v: f64,
     rated_flow_l_per_min: f64,
     rated_drop_mpa: f64,
     natural_frequency_hz: f64,
@@ -243,12 +242,6 @@ impl HydraulicParameters {
         )?;
         check.within("valve.rated_current_ma", v.rated_current_ma, 1.0, 500.0)?;
         check.within(
-            "valve.amplifier_ma_per_v",
-            v.amplifier_ma_per_v,
-            0.01,
-            100.0,
-        )?;
-        check.within(
             "valve.rated_flow_l_per_min",
             v.rated_flow_l_per_min,
             0.1,
@@ -358,7 +351,6 @@ impl HydraulicParameters {
             },
             valve: ServoValve {
                 rated_current: v.rated_current_ma * 1e-3,
-                amplifier_gain: v.amplifier_ma_per_v * 1e-3,
                 rated_flow: v.rated_flow_l_per_min * LITRE_PER_MIN,
                 rated_drop: v.rated_drop_mpa * 1e6,
                 natural_frequency: 2.0 * std::f64::consts::PI * v.natural_frequency_hz,

@@ -3,13 +3,13 @@
 
 use nalgebra::{Matrix2, Vector2};
 
-/// One servo valve and its amplifier.
+/// One servo valve, driven by its current (the amplifier that makes the
+/// current from the D/A's volts is the rig's: its valve channels'
+/// calibration in the rig description).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ServoValve {
     /// Current that opens the spool fully [A].
     pub rated_current: f64,
-    /// Servo amplifier gain [A/V] from the D/A's voltage to valve current.
-    pub amplifier_gain: f64,
     /// Flow at full opening and `rated_drop` [m³/s].
     pub rated_flow: f64,
     /// Total drop across the valve (both metering lands) at which
@@ -96,7 +96,6 @@ mod tests {
     pub(crate) fn moog() -> ServoValve {
         ServoValve {
             rated_current: 15e-3,
-            amplifier_gain: 1.5e-3,
             rated_flow: 38.0 / 60_000.0,
             rated_drop: 7e6,
             natural_frequency: 2.0 * std::f64::consts::PI * 120.0,
