@@ -131,3 +131,26 @@ fn a_length_range_short_of_the_stroke_is_refused() {
         "{e}"
     );
 }
+
+#[test]
+fn commands_go_out_on_the_d_a_codes() {
+    let g = common::rig();
+    let channel = RigDescription::reference().valve[0];
+    let step = channel.span_volts() / channel.codes() as f64;
+    // The truth after one period with `volts` written on leg 1.
+    let after = |volts: f64| {
+        let mut rig = started(SimRigBuilder::new(&g).build_unsupervised().unwrap());
+        let mut command = rig.hold_command();
+        command.volts[0] = volts;
+        rig.write(&command).unwrap();
+        rig.wait().unwrap();
+        rig.truth().actuator_position
+    };
+    let code = channel.output_counts(1.0);
+    let exact = channel.output_volts(code);
+    // Anything within the code's half step puts out the same voltage ...
+    assert_eq!(after(exact - 0.4 * step), after(exact + 0.4 * step));
+    // ... the next code does not, and beyond the range the output saturates.
+    assert_ne!(after(exact), after(exact + step));
+    assert_eq!(after(25.0), after(channel.output_volts(channel.codes() as u16 - 1)));
+}

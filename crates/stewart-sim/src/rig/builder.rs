@@ -5,6 +5,7 @@
 use nalgebra::Vector6;
 use stewart_model::geometry::Geometry;
 use stewart_model::pose::Pose;
+use stewart_rig::channels::AnalogChannel;
 use stewart_rig::description::RigDescription;
 use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Tick};
 use stewart_rig::sample::{SensorSample, ValveCommand};
@@ -144,32 +145,32 @@ impl SimRigBuilder {
             .check_stroke(&g.lengths_min(), &g.lengths_max())
             .map_err(|e| SimError::RigDescription(e.to_string()))?;
         let (pose, sensors, period) = (&self.start, self.sensors, self.period);
-        let max_volts = self.rig.max_valve_volts();
+        let dac = self.rig.valve;
         let paper_gain = Vector6::repeat(self.newtons_per_volt);
         let valve_gain = Vector6::from_fn(|i, _| self.rig.valve[i].si_per_volt);
         Ok(match (self.mechanics, self.actuators) {
             (MechanicsChoice::Rapier(s), ActuatorChoice::Paper(p)) => {
                 let plant =
                     Plant::settled(RapierMechanics::at_pose(g, pose, s), g, p, sensors, period)?;
-                SimulatedRig::RapierPaper(Box::new(paper_rig(plant, g, paper_gain, max_volts)))
+                SimulatedRig::RapierPaper(Box::new(paper_rig(plant, g, paper_gain, dac)))
             }
             (MechanicsChoice::Analytic(s), ActuatorChoice::Paper(p)) => {
                 let mechanics = AnalyticMechanics::at_pose(g, pose, s);
                 let plant = Plant::settled(mechanics, g, p, sensors, period)?;
-                SimulatedRig::AnalyticPaper(Box::new(paper_rig(plant, g, paper_gain, max_volts)))
+                SimulatedRig::AnalyticPaper(Box::new(paper_rig(plant, g, paper_gain, dac)))
             }
             (MechanicsChoice::Rapier(s), ActuatorChoice::Hydraulic(h)) => {
                 let mechanics = RapierMechanics::at_pose(g, pose, s);
                 let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
                 SimulatedRig::RapierHydraulic(Box::new(hydraulic_rig(
-                    plant, g, &hold, valve_gain, max_volts,
+                    plant, g, &hold, valve_gain, dac,
                 )))
             }
             (MechanicsChoice::Analytic(s), ActuatorChoice::Hydraulic(h)) => {
                 let mechanics = AnalyticMechanics::at_pose(g, pose, s);
                 let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
                 SimulatedRig::AnalyticHydraulic(Box::new(hydraulic_rig(
-                    plant, g, &hold, valve_gain, max_volts,
+                    plant, g, &hold, valve_gain, dac,
                 )))
             }
         })
@@ -189,10 +190,10 @@ fn paper_rig<M: crate::mechanics::Mechanics>(
     plant: Plant<M, PaperActuator>,
     g: &Geometry,
     newtons_per_volt: Vector6<f64>,
-    max_volts: f64,
+    dac: [AnalogChannel; 6],
 ) -> SimRig<M, PaperActuator> {
     let hold = plant.truth().leg_forces;
-    let mut rig = SimRig::new(plant, g, newtons_per_volt, max_volts);
+    let mut rig = SimRig::new(plant, g, newtons_per_volt, dac);
     rig.hold_input = hold;
     rig
 }
@@ -202,9 +203,9 @@ fn hydraulic_rig<M: crate::mechanics::Mechanics>(
     g: &Geometry,
     hold: &Vector6<f64>,
     amperes_per_volt: Vector6<f64>,
-    max_volts: f64,
+    dac: [AnalogChannel; 6],
 ) -> SimRig<M, HydraulicActuators> {
-    let mut rig = SimRig::new(plant, g, amperes_per_volt, max_volts);
+    let mut rig = SimRig::new(plant, g, amperes_per_volt, dac);
     rig.hold_input = *hold;
     rig
 }

@@ -13,6 +13,7 @@ pub use truth::{TruthLog, TruthObserver};
 
 use nalgebra::Vector6;
 use stewart_model::geometry::Geometry;
+use stewart_rig::channels::AnalogChannel;
 use stewart_rig::lifecycle::{Call, transition};
 use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Severity, Tick};
 use stewart_rig::sample::{SensorSample, ValveCommand};
@@ -39,7 +40,10 @@ pub enum PlantFault {
 pub struct SimRig<M: Mechanics, A: Actuators = PaperActuator> {
     plant: Plant<M, A>,
     input_per_volt: Vector6<f64>,
-    max_volts: f64,
+    /// The D/A channels the valve commands go out on.
+    valve: [AnalogChannel; 6],
+    /// The command the D/A puts out [V]: what was written, on the
+    /// converter's codes.
     command: Vector6<f64>,
     state: Lifecycle,
     length_min: [f64; 6],
@@ -56,18 +60,18 @@ pub struct SimRig<M: Mechanics, A: Actuators = PaperActuator> {
 
 impl<M: Mechanics, A: Actuators> SimRig<M, A> {
     /// The rig around `plant`, for the rig `geometry`, its amplifiers'
-    /// gains `input_per_volt` [N/V or A/V per leg] and a D/A that puts out
-    /// up to ±`max_volts` [V].
+    /// gains `input_per_volt` [N/V or A/V per leg] and the D/A channels
+    /// `valve` (their span and resolution; the rig description's).
     pub fn new(
         plant: Plant<M, A>,
         geometry: &Geometry,
         input_per_volt: Vector6<f64>,
-        max_volts: f64,
+        valve: [AnalogChannel; 6],
     ) -> Self {
         Self {
             plant,
             input_per_volt,
-            max_volts,
+            valve,
             command: Vector6::zeros(),
             state: Lifecycle::Unconfigured,
             length_min: geometry.lengths_min(),
@@ -156,7 +160,11 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
             period: self.plant.period(),
             length_min: self.length_min,
             length_max: self.length_max,
-            max_volts: self.max_volts,
+            max_volts: self
+                .valve
+                .iter()
+                .map(|c| c.volts_max)
+                .fold(f64::INFINITY, f64::min),
         }
     }
 
@@ -200,7 +208,11 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
 
     fn write(&mut self, command: &ValveCommand) -> Result<(), RigError> {
         self.next(Call::Write)?;
-        self.command = command.volts;
+        // The D/A puts out its nearest code, saturating at its range.
+        self.command = Vector6::from_fn(|i, _| {
+            let channel = &self.valve[i];
+            channel.output_volts(channel.output_counts(command.volts[i]))
+        });
         Ok(())
     }
 
