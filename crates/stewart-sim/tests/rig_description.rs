@@ -152,5 +152,8 @@ fn commands_go_out_on_the_d_a_codes() {
     assert_eq!(after(exact - 0.4 * step), after(exact + 0.4 * step));
     // ... the next code does not, and beyond the range the output saturates.
     assert_ne!(after(exact), after(exact + step));
-    assert_eq!(after(25.0), after(channel.output_volts(channel.codes() as u16 - 1)));
+    assert_eq!(
+        after(25.0),
+        after(channel.output_volts(channel.codes() as u16 - 1))
+    );
 }

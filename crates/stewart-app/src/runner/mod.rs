@@ -21,6 +21,7 @@ use anyhow::{Context, Result};
 use stewart_rig::pacer::Paced;
 use stewart_rig::prelude::*;
 use stewart_rig::step_loop;
+use stewart_rig::supervisor::CommandLimits;
 
 use crate::recording::RecordingOptions;
 use crate::scenario::Scenario;
@@ -68,8 +69,8 @@ pub struct RigRun {
     pub report: RunReport,
     /// Tracking figures from the rig's samples.
     pub tracking: TrackingMetrics,
-    /// Periods with a command saturated by the supervisor.
-    pub saturated_periods: usize,
+    /// How often the supervisor saturated or slew-limited the commands.
+    pub limits: CommandLimits,
     /// Wall-clock time of the loop [s].
     pub wall_time: f64,
 }
@@ -79,7 +80,7 @@ impl RigRun {
     pub fn figures(&self) -> LoopFigures<'_> {
         LoopFigures {
             report: &self.report,
-            saturated_periods: self.saturated_periods,
+            limits: self.limits,
             wall_time: self.wall_time,
             jitter: None,
             recorded: None,
@@ -123,7 +124,7 @@ pub fn run_rig<R: Rig>(
     Ok(RigRun {
         report,
         tracking,
-        saturated_periods: rig.saturated_periods(),
+        limits: rig.command_limits(),
         wall_time: wall.elapsed().as_secs_f64(),
     })
 }

@@ -28,6 +28,22 @@ pub struct Criteria {
     pub rms_translation_error: Option<f64>,
     /// Largest RMS rotation error of the platform over the window [rad].
     pub rms_rotation_error: Option<f64>,
+    /// Largest RMS change of the command from one period to the next [V].
+    pub command_rms_step: Option<f64>,
+    /// Largest fraction of controlled periods with a command clipped to
+    /// the D/A's range.
+    pub saturated_fraction: Option<f64>,
+    /// Largest fraction of controlled periods with a command slew-limited.
+    pub slew_limited_fraction: Option<f64>,
+}
+
+/// A fraction in [0, 1].
+fn fraction(p: &Path, field: &str, value: f64) -> Result<f64> {
+    if (0.0..=1.0).contains(&value) {
+        Ok(value)
+    } else {
+        Err(bad(p, field, value, "must be a fraction in 0…1"))
+    }
 }
 
 /// `[criteria]` checked for a run of `duration` [s] on hydraulic legs or not.
@@ -64,6 +80,18 @@ pub(super) fn parse(
         rms_rotation_error: c
             .and_then(|c| c.rms_rotation_error_deg)
             .map(|v| positive(p, "criteria.rms_rotation_error_deg", v).map(f64::to_radians))
+            .transpose()?,
+        command_rms_step: c
+            .and_then(|c| c.command_rms_step_v)
+            .map(|v| positive(p, "criteria.command_rms_step_v", v))
+            .transpose()?,
+        saturated_fraction: c
+            .and_then(|c| c.saturated_fraction)
+            .map(|v| fraction(p, "criteria.saturated_fraction", v))
+            .transpose()?,
+        slew_limited_fraction: c
+            .and_then(|c| c.slew_limited_fraction)
+            .map(|v| fraction(p, "criteria.slew_limited_fraction", v))
             .transpose()?,
         settling: match c.and_then(|c| c.settling_time_s) {
             None => None,

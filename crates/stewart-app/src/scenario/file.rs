@@ -257,6 +257,18 @@ pub struct CriteriaSection {
     /// (worst of roll, pitch, yaw).
     #[serde(default)]
     pub rms_rotation_error_deg: Option<f64>,
+    /// Largest RMS change of the controller's command from one controlled
+    /// period to the next [V].
+    #[serde(default)]
+    pub command_rms_step_v: Option<f64>,
+    /// Largest fraction of controlled periods with a command clipped to the
+    /// D/A's range, 0…1.
+    #[serde(default)]
+    pub saturated_fraction: Option<f64>,
+    /// Largest fraction of controlled periods with a command held back by
+    /// the supervisor's slew limit, 0…1.
+    #[serde(default)]
+    pub slew_limited_fraction: Option<f64>,
     /// Largest settling time after a step [s]: from the step's end until
     /// every leg stays within `settling_band_mm` of the reference.
     #[serde(default)]

@@ -118,6 +118,14 @@ fn every_rule_names_file_field_and_value() {
             "field `controller.adaptive_stiffness_rate_n_per_m3` = -1",
         ),
         (
+            "bad-fraction",
+            SHORT_SINE.replace(
+                "rms_leg_error_mm = 1.0",
+                "rms_leg_error_mm = 1.0\nslew_limited_fraction = 1.5",
+            ),
+            "field `criteria.slew_limited_fraction` = 1.5",
+        ),
+        (
             "missing-hydraulics",
             SHORT_SINE.replace(
                 "mechanics = \"analytic\"",

@@ -17,4 +17,4 @@ mod supervisor_rig;
 
 pub use config::SafetyConfig;
 pub use event::{FaultReason, SafetyEvent};
-pub use supervisor_rig::Supervisor;
+pub use supervisor_rig::{CommandLimits, Supervisor};

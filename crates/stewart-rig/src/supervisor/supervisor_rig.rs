@@ -8,6 +8,20 @@ use super::parking::Parking;
 use crate::rig::{Lifecycle, Rig, RigError, RigInfo, Tick};
 use crate::sample::{SensorSample, ValveCommand};
 
+/// How often the supervisor changed the controller's commands, over the
+/// controlled periods (parking's commands are its own and not counted).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct CommandLimits {
+    /// Controlled periods written.
+    pub periods: usize,
+    /// Periods with a command clipped to the D/A's range on some leg.
+    pub saturated: usize,
+    /// Periods with a command held back by the slew limit on some leg.
+    pub slew_limited: usize,
+    /// Periods with either.
+    pub limited: usize,
+}
+
 /// A [`Rig`] wrapping `R` with the safety checks of [the module](super).
 pub struct Supervisor<R: Rig> {
     inner: R,
@@ -22,7 +36,7 @@ pub struct Supervisor<R: Rig> {
     hold: Vector6<f64>,
     parking: Option<Parking>,
     stop_since: Option<f64>,
-    saturated_periods: usize,
+    limits: CommandLimits,
 }
 
 impl<R: Rig> Supervisor<R> {
@@ -42,7 +56,7 @@ impl<R: Rig> Supervisor<R> {
             hold: Vector6::zeros(),
             parking: None,
             stop_since: None,
-            saturated_periods: 0,
+            limits: CommandLimits::default(),
         }
     }
 
@@ -74,10 +88,10 @@ impl<R: Rig> Supervisor<R> {
         }
     }
 
-    /// Controlled periods (parking excluded) in which at least one command
-    /// was saturated.
-    pub fn saturated_periods(&self) -> usize {
-        self.saturated_periods
+    /// How often the commands were saturated or slew-limited, over the
+    /// controlled periods (parking excluded).
+    pub fn command_limits(&self) -> CommandLimits {
+        self.limits
     }
 
     /// Records an event; the first one latches as the fault.
@@ -217,18 +231,22 @@ impl<R: Rig> Rig for Supervisor<R> {
         }
         let max = self.info.max_volts;
         let step = self.config.slew_volts_per_second * self.info.period;
-        let mut saturated = false;
+        let (mut saturated, mut slew_limited) = (false, false);
         for i in 0..6 {
-            let limited = volts[i]
-                .clamp(-max, max)
-                .clamp(self.last_command[i] - step, self.last_command[i] + step);
-            saturated |= limited != volts[i];
+            let clipped = volts[i].clamp(-max, max);
+            let limited = clipped.clamp(self.last_command[i] - step, self.last_command[i] + step);
+            saturated |= clipped != volts[i];
+            slew_limited |= limited != clipped;
             volts[i] = limited;
         }
-        // Saturation is a figure of the controlled run; the parking move's
+        // The limits are figures of the controlled run; the parking move's
         // commands are the supervisor's own.
-        if saturated && self.inner.state() == Lifecycle::Active {
-            self.saturated_periods += 1;
+        if self.inner.state() == Lifecycle::Active {
+            let l = &mut self.limits;
+            l.periods += 1;
+            l.saturated += usize::from(saturated);
+            l.slew_limited += usize::from(slew_limited);
+            l.limited += usize::from(saturated || slew_limited);
         }
         if self.fault.is_none() {
             // The hold command follows the commands of a healthy run slowly
@@ -300,7 +318,27 @@ mod tests {
         let written: Vec<f64> = s.inner().written.iter().map(|c| c.volts[0]).collect();
         // 2000 V/s at 1 ms: 2 V per period, then the ±10 V full scale.
         assert_eq!(&written[..6], &[2.0, 4.0, 6.0, 8.0, 10.0, 10.0]);
-        assert_eq!(s.saturated_periods(), 20);
+        // Every command was clipped to ±10 V; the first four also slewed.
+        let limits = s.command_limits();
+        assert_eq!(
+            (
+                limits.periods,
+                limits.saturated,
+                limits.slew_limited,
+                limits.limited
+            ),
+            (20, 20, 4, 20)
+        );
+        // Within the range, a step larger than the slew limit counts as slew only.
+        s.write(&ValveCommand {
+            volts: Vector6::repeat(5.0),
+        })
+        .unwrap();
+        let limits = s.command_limits();
+        assert_eq!(
+            (limits.saturated, limits.slew_limited, limits.limited),
+            (20, 5, 21)
+        );
         assert!(s.fault().is_none(), "saturation alone is no fault");
         // Parking's commands are not the controller's: not counted.
         s.park().unwrap();
@@ -308,8 +346,8 @@ mod tests {
             volts: Vector6::repeat(-25.0),
         })
         .unwrap();
-        assert_eq!(s.inner().written.last().unwrap().volts[0], 8.0);
-        assert_eq!(s.saturated_periods(), 20);
+        assert_eq!(s.inner().written.last().unwrap().volts[0], 6.0);
+        assert_eq!(s.command_limits().periods, 21);
     }
 
     #[test]

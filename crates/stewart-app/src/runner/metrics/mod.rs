@@ -17,12 +17,13 @@
 //! | `measured` | `legs[i]` as above from the measured leg lengths, which a real rig reports too; `worst_rms_error_mm` |
 //! | `recording` | null without a recording; else `records` handed to the recorder threads and `dropped` because their queues were full |
 //! | `dof` | per axis `surge`…`yaw`: `rms`, `max`, `final` of the true pose's error, mm or degrees |
-//! | `saturation_time_s` | time with any valve command saturated |
+//! | `saturation_time_s` | time with any valve command saturated or slew-limited by the supervisor, parking excluded |
+//! | `command` | the controller's command over the controlled periods (parking excluded): `periods`, `rms_step_v` (RMS change from one period to the next over the six legs, null before two periods), `saturated_fraction` (periods with a command clipped to the D/A's range), `slew_limited_fraction` (periods with a command held back by the slew limit) |
 //! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move), `parking_s` (time spent parking), `realtime`, `jitter_us` (`p50`, `p99`, `max` of each period's start against its wall-clock deadline [µs], on a `--realtime` run; else null) |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `hydraulics` | null on the paper model; else `pump_saturated_s` (time at the pump's full flow), `peak_pump_flow_l_min`, `min_supply_pressure_mpa`, `peak_chamber_pressure_mpa` (gauge) |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
-//! | `criteria` | per criterion (`value` null and `evaluated` false when the run ended before the criterion's window or the step's end: never a pass): `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `no_supervisor_fault` `supervisor_fault_expected` or `min_pump_saturated_s`), `limit`, `value`, `evaluated`, `pass` |
+//! | `criteria` | per criterion (`value` null and `evaluated` false when the run ended before the criterion's window or the step's end: never a pass): `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `command_rms_step_v`, `saturated_fraction`, `slew_limited_fraction`, `no_supervisor_fault` `supervisor_fault_expected` or `min_pump_saturated_s`), `limit`, `value`, `evaluated`, `pass` |
 //! | `pass` | every criterion passed |
 
 mod stats;
@@ -37,6 +38,7 @@ use serde_json::json;
 use stewart_rig::offload::QueueStats;
 use stewart_rig::pacer::Jitter;
 use stewart_rig::step_loop::{RunOutcome, RunReport};
+use stewart_rig::supervisor::CommandLimits;
 
 use crate::scenario::Scenario;
 use stats::Stats;
@@ -58,8 +60,8 @@ pub struct Metrics {
 pub struct LoopFigures<'a> {
     /// The step loop's report.
     pub report: &'a RunReport,
-    /// Periods with a command saturated by the supervisor.
-    pub saturated_periods: usize,
+    /// How often the supervisor saturated or slew-limited the commands.
+    pub limits: CommandLimits,
     /// Wall-clock time of the run [s].
     pub wall_time: f64,
     /// Period jitter, where the run was paced to the wall clock.
@@ -175,6 +177,26 @@ impl Metrics {
                 report.events.is_empty(),
             ));
         }
+        let limits = run.limits;
+        let fraction = |n: usize| (limits.periods > 0).then(|| n as f64 / limits.periods as f64);
+        let rms_step = tracking.rms_command_step();
+        for (name, limit, value) in [
+            ("command_rms_step_v", c.command_rms_step, rms_step),
+            (
+                "saturated_fraction",
+                c.saturated_fraction,
+                fraction(limits.saturated),
+            ),
+            (
+                "slew_limited_fraction",
+                c.slew_limited_fraction,
+                fraction(limits.slew_limited),
+            ),
+        ] {
+            if let Some(limit) = limit {
+                criteria.push((name, limit, value, within(value, limit)));
+            }
+        }
         let hydraulics = truth.and_then(TruthMetrics::hydraulics);
         if let Some(limit) = c.min_pump_saturated {
             let value = hydraulics.as_ref().map_or(0.0, |h| h.pump_saturated);
@@ -206,7 +228,13 @@ impl Metrics {
             },
             "recording": run.recorded.map(|q| json!({"records": q.sent, "dropped": q.dropped})),
             "dof": dof,
-            "saturation_time_s": run.saturated_periods as f64 * scenario.period,
+            "saturation_time_s": limits.limited as f64 * scenario.period,
+            "command": {
+                "periods": limits.periods,
+                "rms_step_v": rms_step,
+                "saturated_fraction": fraction(limits.saturated).unwrap_or(0.0),
+                "slew_limited_fraction": fraction(limits.slew_limited).unwrap_or(0.0),
+            },
             "loop": {
                 "overruns": report.overruns,
                 "missed_ticks": report.missed_ticks,
@@ -273,7 +301,7 @@ mod tests {
         };
         let figures = LoopFigures {
             report: &report,
-            saturated_periods: 0,
+            limits: CommandLimits::default(),
             wall_time: 1.0,
             jitter: None,
             recorded: None,
@@ -288,6 +316,83 @@ mod tests {
         assert_eq!(rms["pass"], false);
         // The supervisor criterion is evaluated whatever the window.
         assert_eq!(m.json["criteria"][1]["evaluated"], true);
+        assert!(!m.pass);
+    }
+
+    /// Issue 14: the command figures, and criteria that bound them.
+    #[test]
+    fn command_figures_are_reported_and_bounded() {
+        let text = include_str!("../../../../../tests/fixtures/short-sine.toml").replace(
+            "rms_leg_error_mm = 1.0",
+            "rms_leg_error_mm = 1.0\nslew_limited_fraction = 0.1\nsaturated_fraction = 0.5\ncommand_rms_step_v = 0.25",
+        );
+        let scenario = Scenario::parse(Path::new("short.toml"), &text).unwrap();
+        let report = RunReport {
+            outcome: RunOutcome::Completed,
+            periods: 3000,
+            ..RunReport::default()
+        };
+        let figures = LoopFigures {
+            report: &report,
+            limits: CommandLimits {
+                periods: 100,
+                saturated: 10,
+                slew_limited: 20,
+                limited: 25,
+            },
+            wall_time: 1.0,
+            jitter: None,
+            recorded: None,
+        };
+        let mut tracking = TrackingMetrics::new(0.0);
+        // Commands alternating ±0.1 V on every leg: steps of 0.2 V.
+        let sample = stewart_rig::dummy::DummyRig::example().sample;
+        let reference = stewart_rig::controller::Reference {
+            time: 0.0,
+            leg: [
+                sample.leg_length,
+                nalgebra::Vector6::zeros(),
+                nalgebra::Vector6::zeros(),
+                nalgebra::Vector6::zeros(),
+                nalgebra::Vector6::zeros(),
+            ],
+        };
+        let controller = stewart_control::pid::LegPid::new(
+            stewart_model::dynamics::RigidBodyModel::new(scenario.geometry.clone()),
+            stewart_control::pid::PidGains::default(),
+            1000.0,
+        );
+        for k in 0..10 {
+            let volts = nalgebra::Vector6::repeat(if k % 2 == 0 { 0.1 } else { -0.1 });
+            stewart_rig::step_loop::Observer::on_period(
+                &mut tracking,
+                &sample,
+                &reference,
+                &stewart_rig::sample::ValveCommand { volts },
+                &controller,
+            );
+        }
+        let m = Metrics::assemble(&scenario, &figures, &tracking, None);
+        let command = &m.json["command"];
+        assert_eq!(command["periods"], 100);
+        assert!((command["rms_step_v"].as_f64().unwrap() - 0.2).abs() < 1e-12);
+        assert_eq!(command["saturated_fraction"], 0.1);
+        assert_eq!(command["slew_limited_fraction"], 0.2);
+        assert_eq!(m.json["saturation_time_s"], 0.025);
+        let verdict = |name: &str| {
+            let c = m.json["criteria"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|c| c["name"] == name)
+                .unwrap()
+                .clone();
+            (c["value"].as_f64().unwrap(), c["pass"].as_bool().unwrap())
+        };
+        assert_eq!(verdict("slew_limited_fraction"), (0.2, false));
+        assert_eq!(verdict("saturated_fraction"), (0.1, true));
+        let (step, pass) = verdict("command_rms_step_v");
+        assert!((step - 0.2).abs() < 1e-12 && pass);
         assert!(!m.pass);
     }
 }
