@@ -148,9 +148,17 @@ fn adaptive_backstepping_beats_both_baselines_on_table2() {
         actuator.actuator_damping,
     );
     let gains = AdaptiveGains::default();
-    let rated = InertialParameters::from_geometry(&g).theta;
+    // The rated model leaves the payload out: the controller's gains and
+    // adaptation scales come from it, never from the plant (issue 14).
+    let rated = InertialParameters::from_geometry(&empty).theta;
     let controller = |gains: AdaptiveGains| {
-        AdaptiveBackstepping::new(g.clone(), gains, initial.clone(), &rated, NEWTONS_PER_VOLT)
+        AdaptiveBackstepping::new(
+            empty.clone(),
+            gains,
+            initial.clone(),
+            &rated,
+            NEWTONS_PER_VOLT,
+        )
     };
     let mut adaptive = controller(gains);
     let mut extremes = Extremes {

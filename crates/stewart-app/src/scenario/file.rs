@@ -110,9 +110,6 @@ pub struct PayloadSection {
     /// Ixy, Ixz, Iyz]` [kg·m²]; the model's scaled to the mass if absent.
     #[serde(default)]
     pub inertia_kg_m2: Option<[f64; 6]>,
-    /// Whether the controller's nominal model includes the payload.
-    #[serde(default)]
-    pub known_to_controller: bool,
 }
 
 /// `[trajectory]`.
@@ -169,6 +166,11 @@ pub struct ControllerSection {
     /// Amplifier gain the controller assumes [N/V]. Default 1000.
     #[serde(default)]
     pub newtons_per_volt: Option<f64>,
+    /// The payload the controller's rated model carries [kg], 0…2000: the
+    /// model file's payload body scaled to it; the model file's own payload
+    /// if absent. Never the plant's.
+    #[serde(default)]
+    pub rated_payload_kg: Option<f64>,
     /// The adaptive controller's initial leg stiffness estimates as a
     /// fraction of the true stiffness. Default 1.
     #[serde(default)]

@@ -49,7 +49,10 @@ pub struct Scenario {
     pub seed: u64,
     /// The rig, its payload set to the true one.
     pub geometry: Geometry,
-    /// The rig as its model file has it (rated payload).
+    /// The rig as its model file has it, with the model's payload.
+    pub model_geometry: Geometry,
+    /// The controller's rated model: the model file with the payload of
+    /// `[controller] rated_payload_kg` (a declared input, never the plant).
     pub rated_geometry: Geometry,
     /// The model file's text, for the recorder's shapes.
     pub urdf: String,
@@ -61,8 +64,6 @@ pub struct Scenario {
     pub period: f64,
     /// The rig's cards, channels, calibration and actuator rating.
     pub rig: RigDescription,
-    /// Whether the controller knows the payload.
-    pub payload_known: bool,
     /// The reference.
     pub trajectory: Trajectory,
     /// The controller.
@@ -121,16 +122,17 @@ impl Scenario {
                 .as_ref()
                 .map(|m| path.parent().unwrap_or(Path::new(".")).join(m)),
         };
-        let rated_geometry = model.load()?;
+        let model_geometry = model.load()?;
         let urdf = model.urdf_text()?;
         let rig = plant::rig(
             p,
             &raw.plant,
-            &rated_geometry.lengths_min(),
-            &rated_geometry.lengths_max(),
+            &model_geometry.lengths_min(),
+            &model_geometry.lengths_max(),
         )?;
-        let mut geometry = rated_geometry.clone();
-        let payload_known = payload::apply(p, &mut geometry, raw.payload.as_ref())?;
+        let mut geometry = model_geometry.clone();
+        payload::apply(p, &mut geometry, raw.payload.as_ref())?;
+        let rated_geometry = payload::rated(p, &model_geometry, raw.controller.rated_payload_kg)?;
         let trajectory = trajectory::parse(p, &raw.trajectory, duration)?;
         let control = controller::parse(p, &raw.controller, &actuator)?;
         let sensors = sensors::parse(p, raw.sensors.as_ref())?;
@@ -150,13 +152,13 @@ impl Scenario {
             duration,
             seed: s.seed,
             geometry,
+            model_geometry,
             rated_geometry,
             urdf,
             mechanics,
             actuator,
             period,
             rig,
-            payload_known,
             trajectory,
             controller: control.kind,
             newtons_per_volt: control.newtons_per_volt,

@@ -14,15 +14,15 @@ use super::file::PayloadSection;
 /// Largest payload a scenario may carry [kg].
 pub const MAX_PAYLOAD: f64 = 2000.0;
 
-/// Sets `geometry`'s payload to the file's; returns whether the controller
-/// knows it (the model's own payload, known, when the file has none).
+/// Sets `geometry`'s payload to the file's (the model's own when the file
+/// has none).
 pub(super) fn apply(
     p: &Path,
     geometry: &mut Geometry,
     payload: Option<&PayloadSection>,
-) -> Result<bool> {
+) -> Result<()> {
     let Some(payload) = payload else {
-        return Ok(true);
+        return Ok(());
     };
     let mass = payload.mass_kg;
     if !(mass.is_finite() && (0.0..=MAX_PAYLOAD).contains(&mass)) {
@@ -45,7 +45,29 @@ pub(super) fn apply(
     if let Some(i) = payload.inertia_kg_m2 {
         geometry.payload.inertia_at_com = inertia(p, i)?;
     }
-    Ok(payload.known_to_controller)
+    Ok(())
+}
+
+/// The controller's rated model: the model file's rig `model` with its
+/// payload body scaled to `rated_payload_kg` [kg] (the model's own payload
+/// when absent).
+pub(super) fn rated(p: &Path, model: &Geometry, rated_payload_kg: Option<f64>) -> Result<Geometry> {
+    let Some(mass) = rated_payload_kg else {
+        return Ok(model.clone());
+    };
+    if !(mass.is_finite() && (0.0..=MAX_PAYLOAD).contains(&mass)) {
+        return Err(bad(
+            p,
+            "controller.rated_payload_kg",
+            mass,
+            "must be within 0…2000 kg",
+        ));
+    }
+    let mut rated = model.clone();
+    rated.payload = model
+        .payload_scaled_to(mass)
+        .map_err(|e| bad(p, "controller.rated_payload_kg", mass, &e.to_string()))?;
+    Ok(rated)
 }
 
 /// `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` as a tensor, when it is a physical one
@@ -76,7 +98,6 @@ mod tests {
             mass_kg,
             com_mm: None,
             inertia_kg_m2: None,
-            known_to_controller: false,
         }
     }
 
@@ -85,11 +106,26 @@ mod tests {
         let rated = ModelSource::default().load().unwrap();
         let p = Path::new("s.toml");
         let mut g = rated.clone();
-        assert!(!apply(p, &mut g, Some(&section(250.0))).unwrap());
+        apply(p, &mut g, Some(&section(250.0))).unwrap();
         assert_eq!(g.payload, rated.payload_scaled_to(250.0).unwrap());
         let mut g = rated.clone();
-        assert!(apply(p, &mut g, None).unwrap());
+        apply(p, &mut g, None).unwrap();
         assert_eq!(g, rated);
+        // The controller's rated model: declared, checked, the model's by default.
+        assert_eq!(super::rated(p, &rated, None).unwrap(), rated);
+        let light = super::rated(p, &rated, Some(350.0)).unwrap();
+        assert_eq!(light.payload, rated.payload_scaled_to(350.0).unwrap());
+        assert_eq!(
+            super::rated(p, &rated, Some(0.0)).unwrap().payload.mass,
+            0.0
+        );
+        let e = super::rated(p, &rated, Some(f64::NAN))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "s.toml: field `controller.rated_payload_kg` = NaN: must be within 0…2000 kg"
+        );
         let e = apply(p, &mut g, Some(&section(2500.0)))
             .unwrap_err()
             .to_string();

@@ -23,7 +23,8 @@ fn the_base_case_is_valid_and_in_si() {
     assert_eq!(s.duration, 3.0);
     assert_eq!(s.period, 1e-3);
     assert_eq!(s.criteria.rms_leg_error, Some(1e-3));
-    assert!(s.payload_known);
+    // No rated payload declared: the model file's, 500 kg.
+    assert_eq!(s.rated_geometry.payload.mass, s.model_geometry.payload.mass);
     assert!(s.faults.is_empty());
 }
 

@@ -130,9 +130,9 @@ impl Scenario {
                 if !(0.0..=2000.0).contains(&value) {
                     bail!("{p}: --vary payload_kg = {value}: must be within 0…2000 kg");
                 }
-                // The rated payload scaled, the file's centre of mass kept.
+                // The model's payload scaled, the file's centre of mass kept.
                 let scaled = self
-                    .rated_geometry
+                    .model_geometry
                     .payload_scaled_to(value)
                     .map_err(|e| anyhow!("{p}: --vary payload_kg = {value}: {e}"))?;
                 s.geometry.payload.mass = scaled.mass;
@@ -230,7 +230,7 @@ mod tests {
         let heavy = s.with("payload_kg", 250.0).unwrap();
         assert_eq!(
             heavy.geometry.payload,
-            s.rated_geometry.payload_scaled_to(250.0).unwrap()
+            s.model_geometry.payload_scaled_to(250.0).unwrap()
         );
         let fast = s.with("f", 1.0).unwrap();
         assert!(
