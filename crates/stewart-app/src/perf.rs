@@ -99,7 +99,7 @@ pub struct PlantCase {
 /// Every plant benchmark on rig `g`: the defaults of both mechanics with
 /// both actuators, and the cheaper settings beside them.
 pub fn plant_cases(g: &Geometry) -> Vec<PlantCase> {
-    let paper = SimRigBuilder::new(g).newtons_per_volt(NEWTONS_PER_VOLT);
+    let paper = SimRigBuilder::new(g);
     let hydraulic = paper.clone().actuators(ActuatorChoice::Hydraulic(Box::new(
         HydraulicParameters::reference(),
     )));

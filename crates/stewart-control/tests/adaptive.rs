@@ -87,7 +87,6 @@ fn fly<C: Controller>(controller: &mut C, observer: &mut dyn Observer, noise_vol
             s.seed = 3;
             s.noise_volts = noise_volts;
         })
-        .newtons_per_volt(NEWTONS_PER_VOLT)
         .build_unsupervised()
         .unwrap();
     let log = TruthLog::new();

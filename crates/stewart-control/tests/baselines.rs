@@ -66,7 +66,6 @@ fn run_circle(controller: &mut dyn Controller) -> (f64, f64, RunOutcome) {
     let mut rig = SimRigBuilder::new(&g)
         .start_at(traj.pose(&g, 0.0))
         .with_sensors(|s| s.seed = 3)
-        .newtons_per_volt(NEWTONS_PER_VOLT)
         .build()
         .unwrap();
     struct Dyn<'a>(&'a mut dyn Controller);

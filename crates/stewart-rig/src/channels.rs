@@ -14,6 +14,9 @@ pub enum Unit {
     Pascal,
     /// Amperes (valve current through the servo amplifier).
     Ampere,
+    /// Newtons (the actuator force `τ` a paper-model rig's amplifier
+    /// delivers, eq. 1b).
+    Newton,
     /// Volts (an output used as plain volts).
     Volt,
 }
@@ -26,6 +29,7 @@ impl Unit {
             Unit::MetrePerSecond => "m/s",
             Unit::Pascal => "Pa",
             Unit::Ampere => "A",
+            Unit::Newton => "N",
             Unit::Volt => "V",
         }
     }
@@ -37,6 +41,7 @@ impl Unit {
             Unit::MetrePerSecond,
             Unit::Pascal,
             Unit::Ampere,
+            Unit::Newton,
             Unit::Volt,
         ]
         .into_iter()

@@ -51,6 +51,9 @@ pub struct Plant<M: Mechanics, A: Actuators> {
     actuators: A,
     sensors: LegSensors,
     pressure_sensors: Option<PressureSensors>,
+    /// Deflection transducers `z1`, `ż1` (paper-model plants whose rig has
+    /// them).
+    deflection_sensors: Option<LegSensors>,
     period: f64,
     time: f64,
 }
@@ -112,6 +115,10 @@ impl<M: Mechanics> Plant<M, PaperActuator> {
             actuators: actuator,
             sensors: LegSensors::new(sensors)?,
             pressure_sensors: None,
+            deflection_sensors: sensors
+                .deflection_chain()
+                .map(LegSensors::new)
+                .transpose()?,
             period,
             time: 0.0,
         })
@@ -151,6 +158,8 @@ impl<M: Mechanics> Plant<M, HydraulicActuators> {
                 actuators,
                 sensors: LegSensors::new(sensors)?,
                 pressure_sensors,
+                // A hydraulic leg has no compliance to measure across.
+                deflection_sensors: None,
                 period,
                 time: 0.0,
             },
@@ -204,6 +213,21 @@ impl<M: Mechanics, A: Actuators> Plant<M, A> {
     /// (saves computing the legs twice when both are needed).
     pub fn sample_of(&mut self, truth: &PlantTruth) -> LegSample {
         self.sensors.sample(&truth.legs)
+    }
+
+    /// What the deflection transducers read of `truth` (`length` is `z1`
+    /// [m], `rate` is `ż1` [m/s]), on a paper-model plant whose rig has them.
+    pub fn deflection_of(&mut self, truth: &PlantTruth) -> Option<LegSample> {
+        let deflection = LegMotion {
+            length: truth.actuator_position - truth.legs.length,
+            rate: truth.actuator_velocity - truth.legs.rate,
+        };
+        Some(self.deflection_sensors.as_mut()?.sample(&deflection))
+    }
+
+    /// The deflection transducers' chain (fault injection), where there is one.
+    pub fn deflection_sensors_mut(&mut self) -> Option<&mut LegSensors> {
+        self.deflection_sensors.as_mut()
     }
 
     /// What the pressure transducers read of `truth`, on a hydraulic plant.

@@ -14,6 +14,10 @@ fn reference() -> &'static str {
     include_str!("../../../models/reference-rig.toml")
 }
 
+fn paper_model() -> &'static str {
+    include_str!("../../../models/paper-model-rig.toml")
+}
+
 fn rig_from(text: &str) -> RigDescription {
     RigDescription::parse(text, "test-rig.toml").unwrap()
 }
@@ -33,8 +37,8 @@ fn lengths_are_quantised_on_the_files_channels() {
     let g = common::rig();
     // Twice the span: codes twice as wide, centred on the same 0 V.
     let coarse =
-        rig_from(&reference().replace("per_volt = 0.0112773835", "per_volt = 0.022554767"));
-    for description in [RigDescription::reference(), coarse] {
+        rig_from(&paper_model().replace("per_volt = 0.0112773835", "per_volt = 0.022554767"));
+    for description in [RigDescription::paper_model(), coarse] {
         let channel = description.leg_length[0];
         let mut rig = started(
             SimRigBuilder::new(&g)
@@ -135,7 +139,7 @@ fn a_length_range_short_of_the_stroke_is_refused() {
 #[test]
 fn commands_go_out_on_the_d_a_codes() {
     let g = common::rig();
-    let channel = RigDescription::reference().valve[0];
+    let channel = RigDescription::paper_model().valve[0];
     let step = channel.span_volts() / channel.codes() as f64;
     // The truth after one period with `volts` written on leg 1.
     let after = |volts: f64| {
@@ -155,5 +159,82 @@ fn commands_go_out_on_the_d_a_codes() {
     assert_eq!(
         after(25.0),
         after(channel.output_volts(channel.codes() as u16 - 1))
+    );
+}
+
+#[test]
+fn deflection_is_read_through_its_a_d_on_the_paper_rig_and_absent_on_the_hydraulic() {
+    let g = common::rig();
+    let mut paper = started(
+        SimRigBuilder::new(&g)
+            .with_sensors(|s| s.noise_volts = 0.0)
+            .build_unsupervised()
+            .unwrap(),
+    );
+    let read = paper.read().unwrap();
+    let truth = paper.truth();
+    let channels = RigDescription::paper_model().deflection.unwrap();
+    let (z1, z1_rate) = (read.deflection.unwrap(), read.deflection_rate.unwrap());
+    for i in 0..6 {
+        let c = channels.deflection[i];
+        let exact = truth.actuator_position[i] - truth.legs.length[i];
+        // A code centre, within half a code of the true deflection.
+        let code = c.volts_to_counts(c.volts_of_si(z1[i]));
+        assert!((c.si_of_counts(code) - z1[i]).abs() < 1e-15, "leg {i}");
+        assert!((z1[i] - exact).abs() <= 0.5 * c.resolution() + 1e-15);
+        assert!(exact.abs() > 10.0 * c.resolution(), "the static load shows");
+        assert!(z1_rate[i].abs() <= 0.5 * channels.rate[i].resolution() + 1e-15);
+    }
+    let mut hydraulic = started(
+        SimRigBuilder::new(&g)
+            .actuators(hydraulic())
+            .build_unsupervised()
+            .unwrap(),
+    );
+    let read = hydraulic.read().unwrap();
+    assert!(read.deflection.is_none() && read.deflection_rate.is_none());
+    // The reference (hydraulic) rig's file cannot drive paper-model actuators.
+    let e = SimRigBuilder::new(&g)
+        .rig(RigDescription::reference())
+        .build_unsupervised()
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(e.contains("valve.unit = \"A\""), "{e}");
+}
+
+#[test]
+fn a_frozen_deflection_channel_repeats_its_reading() {
+    use stewart_sim::rig::PlantFault;
+    use stewart_sim::sensors::SensorFault;
+    let g = common::rig();
+    let mut rig = started(SimRigBuilder::new(&g).build_unsupervised().unwrap());
+    rig.schedule_fault(
+        0.0,
+        PlantFault::DeflectionSensor(SensorFault::Freeze { leg: 2 }),
+    )
+    .unwrap();
+    let mut command = rig.hold_command();
+    let mut readings = Vec::new();
+    for k in 0..20 {
+        // A swinging command moves every deflection.
+        command.volts[2] += if k % 2 == 0 { 0.5 } else { -0.5 };
+        rig.write(&command).unwrap();
+        rig.wait().unwrap();
+        readings.push(rig.read().unwrap().deflection.unwrap());
+    }
+    assert!(readings.iter().all(|d| d[2] == readings[0][2]));
+    assert!(readings.iter().any(|d| d[1] != readings[0][1]));
+    let mut hydraulic = SimRigBuilder::new(&g)
+        .actuators(hydraulic())
+        .build_unsupervised()
+        .unwrap();
+    assert!(
+        hydraulic
+            .schedule_fault(
+                0.0,
+                PlantFault::DeflectionSensor(SensorFault::Freeze { leg: 2 })
+            )
+            .is_err()
     );
 }

@@ -26,9 +26,7 @@ const TEST_DEADLINE: f64 = 1.0;
 
 /// The analytic paper-model rig at the neutral pose, sensor seed 7.
 fn builder(g: &Geometry) -> SimRigBuilder {
-    SimRigBuilder::new(g)
-        .with_sensors(|s| s.seed = 7)
-        .newtons_per_volt(NEWTONS_PER_VOLT)
+    SimRigBuilder::new(g).with_sensors(|s| s.seed = 7)
 }
 
 fn sim_rig(g: &Geometry) -> SimulatedRig {

@@ -35,7 +35,6 @@ pub fn rig_builder(scenario: &Scenario) -> SimRigBuilder {
             s.seed = scenario.seed;
         })
         .period(scenario.period)
-        .newtons_per_volt(scenario.newtons_per_volt)
 }
 
 /// `scenario`'s simulated rig, without its supervisor, faults scheduled.

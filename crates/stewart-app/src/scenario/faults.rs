@@ -75,6 +75,14 @@ pub(super) fn parse(
             let mm = f
                 .offset_mm
                 .ok_or_else(|| missing("offset_mm", "sensor-offset needs offset_mm"))?;
+            if !(mm.is_finite() && mm.abs() <= 1000.0) {
+                return Err(bad(
+                    path,
+                    &field("offset_mm"),
+                    mm,
+                    "must be finite and within ±1000 mm",
+                ));
+            }
             PlantFault::Sensor(SensorFault::Offset {
                 leg: leg()?,
                 offset: mm * 1e-3,
@@ -123,6 +131,36 @@ pub(super) fn parse(
             })
         }
         other => return Err(bad(path, &field("kind"), format!("{other:?}"), KINDS)),
+    };
+    let fault = match (f.channel.as_deref(), fault) {
+        (None | Some("length"), fault) => fault,
+        (Some("deflection"), PlantFault::Sensor(s)) if !hydraulic => {
+            PlantFault::DeflectionSensor(s)
+        }
+        (Some("deflection"), PlantFault::Sensor(_)) => {
+            return Err(bad(
+                path,
+                &field("channel"),
+                "\"deflection\"",
+                "a hydraulic rig has no deflection transducers",
+            ));
+        }
+        (Some("deflection"), _) => {
+            return Err(bad(
+                path,
+                &field("channel"),
+                "\"deflection\"",
+                "only sensor faults have a channel",
+            ));
+        }
+        (Some(other), _) => {
+            return Err(bad(
+                path,
+                &field("channel"),
+                format!("{other:?}"),
+                "expected \"length\" or \"deflection\"",
+            ));
+        }
     };
     Ok(TimedFault { at: f.at_s, fault })
 }

@@ -226,6 +226,11 @@ pub struct FaultSection {
     /// Offset [mm] (sensor-offset).
     #[serde(default)]
     pub offset_mm: Option<f64>,
+    /// Which of the leg's transducers a sensor fault hits: `"length"`
+    /// (default: the length and rate channels) or `"deflection"` (the
+    /// paper-model rig's deflection channels).
+    #[serde(default)]
+    pub channel: Option<String>,
     /// Samples lost (sensor-dropout).
     #[serde(default)]
     pub samples: Option<usize>,

@@ -127,6 +127,7 @@ impl Scenario {
         let rig = plant::rig(
             p,
             &raw.plant,
+            &actuator,
             &model_geometry.lengths_min(),
             &model_geometry.lengths_max(),
         )?;

@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use anyhow::Result;
+use stewart_rig::channels::Unit;
 use stewart_rig::description::RigDescription;
 use stewart_sim::actuator::hydraulic::HydraulicParameters;
 
@@ -73,11 +74,13 @@ pub(super) fn parse(p: &Path, plant: &PlantSection) -> Result<(MechanicsKind, Ac
     Ok((mechanics, actuator, period))
 }
 
-/// The rig description `[plant]` names, checked against the model's
-/// stroke (`length_min`, `length_max` [m] per leg).
+/// The rig description `[plant]` names (the built-in one that fits the
+/// actuators when it names none), checked against the model's stroke
+/// (`length_min`, `length_max` [m] per leg) and the actuators' amplifier.
 pub(super) fn rig(
     path: &Path,
     plant: &PlantSection,
+    actuator: &ActuatorKind,
     length_min: &[f64; 6],
     length_max: &[f64; 6],
 ) -> Result<RigDescription> {
@@ -87,12 +90,28 @@ pub(super) fn rig(
             RigDescription::load(&file)
                 .map_err(|e| bad(path, "plant.rig", format!("{name:?}"), &e.to_string()))?
         }
-        None => RigDescription::reference(),
+        None if actuator.is_hydraulic() => RigDescription::reference(),
+        None => RigDescription::paper_model(),
     };
-    rig.check_stroke(length_min, length_max).map_err(|e| {
-        let name = plant.rig.as_deref().unwrap_or("models/reference-rig.toml");
-        bad(path, "plant.rig", format!("{name:?}"), &e.to_string())
-    })?;
+    let name = format!("{:?}", plant.rig.as_deref().unwrap_or(&rig.source));
+    rig.check_stroke(length_min, length_max)
+        .map_err(|e| bad(path, "plant.rig", &name, &e.to_string()))?;
+    let (wanted, what) = if actuator.is_hydraulic() {
+        (Unit::Ampere, "hydraulic legs need valve channels in \"A\"")
+    } else {
+        (
+            Unit::Newton,
+            "paper-model actuators need force channels in \"N\"",
+        )
+    };
+    if rig.valve[0].unit != wanted {
+        return Err(bad(
+            path,
+            "plant.rig",
+            &name,
+            &format!("{}: {what}", rig.source),
+        ));
+    }
     Ok(rig)
 }
 

@@ -26,6 +26,18 @@ fn the_base_case_is_valid_and_in_si() {
     // No rated payload declared: the model file's, 500 kg.
     assert_eq!(s.rated_geometry.payload.mass, s.model_geometry.payload.mass);
     assert!(s.faults.is_empty());
+    // A deflection fault on the paper-model rig reaches its transducers.
+    let text = SHORT_SINE.replace(
+        "[criteria]",
+        "[[faults]]\nat_s = 1.0\nkind = \"sensor-freeze\"\nleg = 4\nchannel = \"deflection\"\n[criteria]",
+    );
+    let s = parse("short", &text).unwrap();
+    assert_eq!(
+        s.faults[0].fault,
+        stewart_sim::rig::PlantFault::DeflectionSensor(stewart_sim::sensors::SensorFault::Freeze {
+            leg: 3
+        })
+    );
 }
 
 #[test]
@@ -106,6 +118,22 @@ fn every_rule_names_file_field_and_value() {
             "needs plant.actuator = \"hydraulic\"",
         ),
         (
+            "nan-offset",
+            SHORT_SINE.replace(
+                "[criteria]",
+                "[[faults]]\nat_s = 1.0\nkind = \"sensor-offset\"\nleg = 2\noffset_mm = nan\n[criteria]",
+            ),
+            "field `faults[0].offset_mm` = NaN",
+        ),
+        (
+            "bad-channel",
+            SHORT_SINE.replace(
+                "[criteria]",
+                "[[faults]]\nat_s = 1.0\nkind = \"sensor-freeze\"\nleg = 2\nchannel = \"pressure\"\n[criteria]",
+            ),
+            "field `faults[0].channel` = \"pressure\": expected \"length\" or \"deflection\"",
+        ),
+        (
             "adaptive-rate-on-pid",
             SHORT_SINE.replace("[controller]\nkind = \"pid\"", "[controller]\nkind = \"pid\"\nadaptive_rigid_body_rate = 0.1"),
             "field `controller.adaptive_rigid_body_rate` = 0.1: applies to kind = \"adaptive-backstepping\" only",
@@ -182,7 +210,7 @@ fn a_pose_file_must_cover_the_run_and_be_named() {
 
 #[test]
 fn a_rig_file_is_read_and_must_span_the_stroke() {
-    let reference = include_str!("../../../../models/reference-rig.toml");
+    let reference = include_str!("../../../../models/paper-model-rig.toml");
     let dir = std::env::temp_dir().join(format!("stewart-rig-file-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let with_rig = SHORT_SINE.replace(
@@ -223,5 +251,12 @@ fn a_rig_file_is_read_and_must_span_the_stroke() {
     .unwrap();
     let e = format!("{:#}", Scenario::parse(&scenario, &with_rig).unwrap_err());
     assert!(e.contains("card[0].kind = \"pcl727\""), "{e}");
+    // The hydraulic rig's valve channels cannot drive the paper-model actuators.
+    std::fs::write(&rig, include_str!("../../../../models/reference-rig.toml")).unwrap();
+    let e = format!("{:#}", Scenario::parse(&scenario, &with_rig).unwrap_err());
+    assert!(
+        e.contains("plant.rig") && e.contains("paper-model actuators need force channels"),
+        "{e}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -6,7 +6,8 @@
 use serde::Deserialize;
 
 use super::{
-    ActuatorRating, Card, CardKind, DescriptionError, Direction, PressureChannels, RigDescription,
+    ActuatorRating, Card, CardKind, DeflectionChannels, DescriptionError, Direction,
+    PressureChannels, RigDescription,
 };
 use crate::channels::{AnalogChannel, Unit};
 
@@ -24,6 +25,10 @@ struct File {
     chamber_b_pressure: Option<Signal>,
     #[serde(default)]
     supply_pressure: Option<Signal>,
+    #[serde(default)]
+    leg_deflection: Option<Signal>,
+    #[serde(default)]
+    leg_deflection_rate: Option<Signal>,
     valve: Signal,
 }
 
@@ -132,13 +137,12 @@ pub(super) fn parse(text: &str, file: &str) -> Result<RigDescription, Descriptio
         Direction::Input,
         6,
     )?);
-    let valve = six(signal(
-        "valve",
-        &f.valve,
-        Unit::Ampere,
-        Direction::Output,
-        6,
-    )?);
+    // Valve current on a hydraulic rig, actuator force on a paper-model one.
+    let valve_unit = match f.valve.unit.as_str() {
+        "N" => Unit::Newton,
+        _ => Unit::Ampere,
+    };
+    let valve = six(signal("valve", &f.valve, valve_unit, Direction::Output, 6)?);
     let pressure = match (
         &f.chamber_a_pressure,
         &f.chamber_b_pressure,
@@ -170,6 +174,32 @@ pub(super) fn parse(text: &str, file: &str) -> Result<RigDescription, Descriptio
             ));
         }
     };
+    let deflection = match (&f.leg_deflection, &f.leg_deflection_rate) {
+        (None, None) => None,
+        (Some(d), Some(r)) => Some(DeflectionChannels {
+            deflection: six(signal(
+                "leg_deflection",
+                d,
+                Unit::Metre,
+                Direction::Input,
+                6,
+            )?),
+            rate: six(signal(
+                "leg_deflection_rate",
+                r,
+                Unit::MetrePerSecond,
+                Direction::Input,
+                6,
+            )?),
+        }),
+        _ => {
+            return Err(check.bad(
+                "leg_deflection, leg_deflection_rate",
+                "one given",
+                "give both sections or neither",
+            ));
+        }
+    };
     for (i, v) in valve.iter().enumerate() {
         // Zero volts must centre the valve: the safe output on every exit.
         if v.volts_min != -v.volts_max {
@@ -188,6 +218,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<RigDescription, Descriptio
         leg_length,
         leg_rate,
         pressure,
+        deflection,
         valve,
     })
 }
@@ -294,7 +325,11 @@ fn channels(
         return Err(check.bad(
             &field("unit"),
             format!("{:?}", s.unit),
-            format!("{name} is calibrated in {:?}", unit.symbol()),
+            if name == "valve" {
+                "valve is calibrated in \"A\" (valve current) or \"N\" (a paper-model actuator's force)".to_owned()
+            } else {
+                format!("{name} is calibrated in {:?}", unit.symbol())
+            },
         ));
     }
     let each = |key: &str, values: &PerChannel| -> Result<Vec<f64>, DescriptionError> {

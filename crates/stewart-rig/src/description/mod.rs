@@ -43,6 +43,16 @@ pub struct PressureChannels {
     pub supply: AnalogChannel,
 }
 
+/// The deflection transducers of a paper-model rig: across each leg's
+/// compliance, `z1 = qm − q` (eq. 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DeflectionChannels {
+    /// Deflection per leg [m].
+    pub deflection: [AnalogChannel; 6],
+    /// Deflection rate per leg [m/s].
+    pub rate: [AnalogChannel; 6],
+}
+
 /// A rig's cards, channels, calibration and rating.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RigDescription {
@@ -60,7 +70,10 @@ pub struct RigDescription {
     pub leg_rate: [AnalogChannel; 6],
     /// Pressure transducers, where the rig has them.
     pub pressure: Option<PressureChannels>,
-    /// Servo-valve outputs through the amplifier [A], legs 1…6.
+    /// Deflection transducers, where the rig has them (a paper-model rig).
+    pub deflection: Option<DeflectionChannels>,
+    /// The outputs through the amplifiers, legs 1…6: valve current [A] on
+    /// a hydraulic rig, actuator force `τ` [N] on a paper-model one.
     pub valve: [AnalogChannel; 6],
 }
 
@@ -130,11 +143,23 @@ impl RigDescription {
         Self::parse(&text, &file)
     }
 
-    /// The reference rig (`models/reference-rig.toml`, built in).
+    /// The reference rig (`models/reference-rig.toml`, built in): the
+    /// hydraulic legs' cards, with pressure transducers.
     pub fn reference() -> Self {
         Self::parse(
             include_str!("../../../../models/reference-rig.toml"),
             "models/reference-rig.toml",
+        )
+        .expect("the shipped rig file is valid")
+    }
+
+    /// The reference rig as the paper's model has it
+    /// (`models/paper-model-rig.toml`, built in): force amplifiers and
+    /// deflection transducers in place of valves and pressures.
+    pub fn paper_model() -> Self {
+        Self::parse(
+            include_str!("../../../../models/paper-model-rig.toml"),
+            "models/paper-model-rig.toml",
         )
         .expect("the shipped rig file is valid")
     }

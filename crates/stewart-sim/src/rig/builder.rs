@@ -5,7 +5,7 @@
 use nalgebra::Vector6;
 use stewart_model::geometry::Geometry;
 use stewart_model::pose::Pose;
-use stewart_rig::channels::AnalogChannel;
+use stewart_rig::channels::{AnalogChannel, Unit};
 use stewart_rig::description::RigDescription;
 use stewart_rig::rig::{Lifecycle, Rig, RigError, RigInfo, Tick};
 use stewart_rig::sample::{SensorSample, ValveCommand};
@@ -39,11 +39,12 @@ pub enum ActuatorChoice {
 }
 
 /// A supervised simulated rig in the making. Defaults: analytic mechanics,
-/// the paper's actuators with the reference parameters, the reference rig's
-/// description ([`RigDescription::reference`]: its sensor channels, its D/A
-/// span, its valve amplifiers on the hydraulic legs) with the sensor
+/// the paper's actuators built to their rig's rating, the rig description
+/// that fits the actuators ([`RigDescription::paper_model`] for the paper's,
+/// [`RigDescription::reference`] for the hydraulic legs: the sensor
+/// channels, the D/A and the amplifiers come from it) with the sensor
 /// defaults of [`SensorSettings::for_rig`], a 1 ms period, the start at the
-/// neutral pose, 1000 N/V on the paper actuators, [`SafetyConfig::default`].
+/// neutral pose, [`SafetyConfig::default`].
 #[must_use]
 #[derive(Debug, Clone)]
 pub struct SimRigBuilder {
@@ -51,26 +52,25 @@ pub struct SimRigBuilder {
     start: Pose,
     mechanics: MechanicsChoice,
     actuators: ActuatorChoice,
-    rig: RigDescription,
+    /// The rig file; `None` for the one that fits the actuators.
+    rig: Option<RigDescription>,
     sensors: SensorSettings,
     period: f64,
-    newtons_per_volt: f64,
     safety: SafetyConfig,
 }
 
 impl SimRigBuilder {
     /// A builder for the rig `geometry` (the plant's true payload in it).
     pub fn new(geometry: &Geometry) -> Self {
-        let rig = RigDescription::reference();
+        let rig = RigDescription::paper_model();
         Self {
             geometry: geometry.clone(),
             start: geometry.neutral_pose,
             mechanics: MechanicsChoice::Analytic(AnalyticSettings::default()),
             actuators: ActuatorChoice::Paper([PaperActuatorParameters::rated(&rig.rating); 6]),
             sensors: SensorSettings::for_rig(&rig),
-            rig,
+            rig: None,
             period: 1e-3,
-            newtons_per_volt: 1000.0,
             safety: SafetyConfig::default(),
         }
     }
@@ -87,24 +87,15 @@ impl SimRigBuilder {
         self
     }
 
-    /// The rig's cards and channels: the sensors' channels, the D/A span and
-    /// the valve amplifiers come from it (noise, delay, dropout and seed
-    /// stay as set).
+    /// The rig's cards and channels: the sensors' channels, the D/A and the
+    /// amplifiers come from it.
     pub fn rig(mut self, rig: RigDescription) -> Self {
-        self.sensors.length = rig.leg_length;
-        self.sensors.rate = rig.leg_rate;
-        self.sensors.pressure = rig.pressure;
-        self.rig = rig;
+        self.rig = Some(rig);
         self
     }
 
-    /// The sensor chain's settings, channels included.
-    pub fn sensors(mut self, sensors: SensorSettings) -> Self {
-        self.sensors = sensors;
-        self
-    }
-
-    /// Changes the sensor settings in place (seed, noise, ...).
+    /// Changes the sensor settings in place: noise, delay, dropout, seed
+    /// (the channels are the rig description's, set when the rig is built).
     pub fn with_sensors(mut self, change: impl FnOnce(&mut SensorSettings)) -> Self {
         change(&mut self.sensors);
         self
@@ -122,10 +113,12 @@ impl SimRigBuilder {
         self
     }
 
-    /// The servo amplifier's gain on the paper actuators [N/V].
-    pub fn newtons_per_volt(mut self, gain: f64) -> Self {
-        self.newtons_per_volt = gain;
-        self
+    /// The rig description the rig will be built with.
+    pub fn rig_description(&self) -> RigDescription {
+        self.rig.clone().unwrap_or_else(|| match self.actuators {
+            ActuatorChoice::Paper(_) => RigDescription::paper_model(),
+            ActuatorChoice::Hydraulic(_) => RigDescription::reference(),
+        })
     }
 
     /// The supervisor's limits.
@@ -141,37 +134,53 @@ impl SimRigBuilder {
     /// hydraulic supply cannot hold.
     pub fn build_unsupervised(self) -> Result<SimulatedRig, SimError> {
         let g = &self.geometry;
-        self.rig
-            .check_stroke(&g.lengths_min(), &g.lengths_max())
+        let rig = self.rig_description();
+        rig.check_stroke(&g.lengths_min(), &g.lengths_max())
             .map_err(|e| SimError::RigDescription(e.to_string()))?;
-        let (pose, sensors, period) = (&self.start, self.sensors, self.period);
-        let dac = self.rig.valve;
-        let paper_gain = Vector6::repeat(self.newtons_per_volt);
-        let valve_gain = Vector6::from_fn(|i, _| self.rig.valve[i].si_per_volt);
+        // The amplifier the actuators need: force for eq. (1b), current for
+        // the valves.
+        let wanted = match self.actuators {
+            ActuatorChoice::Paper(_) => Unit::Newton,
+            ActuatorChoice::Hydraulic(_) => Unit::Ampere,
+        };
+        if rig.valve[0].unit != wanted {
+            return Err(SimError::RigDescription(format!(
+                "{}: valve.unit = {:?}: these actuators need their amplifier in {:?}",
+                rig.source,
+                rig.valve[0].unit.symbol(),
+                wanted.symbol()
+            )));
+        }
+        let sensors = SensorSettings {
+            length: rig.leg_length,
+            rate: rig.leg_rate,
+            pressure: rig.pressure,
+            deflection: rig.deflection,
+            ..self.sensors
+        };
+        let (pose, period) = (&self.start, self.period);
+        let dac = rig.valve;
+        let gain = Vector6::from_fn(|i, _| rig.valve[i].si_per_volt);
         Ok(match (self.mechanics, self.actuators) {
             (MechanicsChoice::Rapier(s), ActuatorChoice::Paper(p)) => {
                 let plant =
                     Plant::settled(RapierMechanics::at_pose(g, pose, s), g, p, sensors, period)?;
-                SimulatedRig::RapierPaper(Box::new(paper_rig(plant, g, paper_gain, dac)))
+                SimulatedRig::RapierPaper(Box::new(paper_rig(plant, g, gain, dac)))
             }
             (MechanicsChoice::Analytic(s), ActuatorChoice::Paper(p)) => {
                 let mechanics = AnalyticMechanics::at_pose(g, pose, s);
                 let plant = Plant::settled(mechanics, g, p, sensors, period)?;
-                SimulatedRig::AnalyticPaper(Box::new(paper_rig(plant, g, paper_gain, dac)))
+                SimulatedRig::AnalyticPaper(Box::new(paper_rig(plant, g, gain, dac)))
             }
             (MechanicsChoice::Rapier(s), ActuatorChoice::Hydraulic(h)) => {
                 let mechanics = RapierMechanics::at_pose(g, pose, s);
                 let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
-                SimulatedRig::RapierHydraulic(Box::new(hydraulic_rig(
-                    plant, g, &hold, valve_gain, dac,
-                )))
+                SimulatedRig::RapierHydraulic(Box::new(hydraulic_rig(plant, g, &hold, gain, dac)))
             }
             (MechanicsChoice::Analytic(s), ActuatorChoice::Hydraulic(h)) => {
                 let mechanics = AnalyticMechanics::at_pose(g, pose, s);
                 let (plant, hold) = Plant::settled_hydraulic(mechanics, g, *h, sensors, period)?;
-                SimulatedRig::AnalyticHydraulic(Box::new(hydraulic_rig(
-                    plant, g, &hold, valve_gain, dac,
-                )))
+                SimulatedRig::AnalyticHydraulic(Box::new(hydraulic_rig(plant, g, &hold, gain, dac)))
             }
         })
     }

@@ -27,8 +27,11 @@ use crate::sensors::SensorFault;
 /// A fault a scenario injects at a time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PlantFault {
-    /// In the sensor chain.
+    /// In a leg's length or rate channels.
     Sensor(SensorFault),
+    /// In a leg's deflection channels (a paper-model rig that has them);
+    /// an offset is in metres of deflection.
+    DeflectionSensor(SensorFault),
     /// In the hydraulics (hydraulic plants only).
     Hydraulic(HydraulicFault),
 }
@@ -111,6 +114,14 @@ impl<M: Mechanics, A: Actuators> SimRig<M, A> {
                 });
             }
         }
+        if let PlantFault::DeflectionSensor(f) = &fault
+            && self.plant.deflection_sensors_mut().is_none()
+        {
+            return Err(RigError::Hardware {
+                message: format!("{f:?} needs a rig with deflection transducers"),
+                severity: Severity::Stop,
+            });
+        }
         self.scheduled.push((at, fault));
         Ok(())
     }
@@ -191,16 +202,16 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
             .unwrap_or_else(|| self.plant.truth());
         let s = self.plant.sample_of(&truth);
         let pressures = self.plant.pressures_of(&truth);
+        let deflection = self.plant.deflection_of(&truth);
         Ok(SensorSample {
             time: truth.time,
             leg_length: s.length,
             leg_rate: s.rate,
             dropped: s.dropped,
-            // Deflection transducers on the paper-model rig; on the hydraulic
-            // one the oil force over K_h, which the pressures and the leg
-            // model give. Both read exactly.
-            deflection: Some(truth.actuator_position - truth.legs.length),
-            deflection_rate: Some(truth.actuator_velocity - truth.legs.rate),
+            // Through the deflection transducers' A/D where the rig has them
+            // (the paper-model rig); a hydraulic rig has none.
+            deflection: deflection.map(|d| d.length),
+            deflection_rate: deflection.map(|d| d.rate),
             chamber_pressure: pressures.map(|p| [p.chamber_a, p.chamber_b]),
             supply_pressure: pressures.map(|p| p.supply),
         })
@@ -231,6 +242,11 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
             if truth.time + 1e-12 >= *at {
                 match fault {
                     PlantFault::Sensor(f) => plant.sensors_mut().inject(*f),
+                    PlantFault::DeflectionSensor(f) => {
+                        if let Some(s) = plant.deflection_sensors_mut() {
+                            s.inject(*f);
+                        }
+                    }
                     PlantFault::Hydraulic(f) => {
                         plant.actuators_mut().inject(f);
                     }

@@ -1,6 +1,8 @@
 //! The rig's leg sensors as the A/D card sees them: a position and a velocity
 //! transducer per leg, each on the channel the rig description gives it
-//! (range, resolution, calibration), with noise, delay and dropout.
+//! (range, resolution, calibration), with noise, delay and dropout. A
+//! paper-model rig's deflection transducers are the same chain over `z1`
+//! and `ż1` ([`SensorSettings::deflection_chain`]).
 
 use std::collections::VecDeque;
 
@@ -8,7 +10,7 @@ use nalgebra::Vector6;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use stewart_rig::channels::AnalogChannel;
-use stewart_rig::description::{PressureChannels, RigDescription};
+use stewart_rig::description::{DeflectionChannels, PressureChannels, RigDescription};
 
 use crate::error::SimError;
 use crate::mechanics::LegMotion;
@@ -23,6 +25,9 @@ pub struct SensorSettings {
     /// The pressure channels [Pa], where the rig has them (read on
     /// hydraulic plants only).
     pub pressure: Option<PressureChannels>,
+    /// The deflection channels [m, m/s], where the rig has them (read on
+    /// paper-model plants only).
+    pub deflection: Option<DeflectionChannels>,
     /// Standard deviation of the voltage noise on each channel [V]. Default
     /// 0.005 (about one count on ±10 V).
     pub noise_volts: f64,
@@ -45,11 +50,26 @@ impl SensorSettings {
             length: rig.leg_length,
             rate: rig.leg_rate,
             pressure: rig.pressure,
+            deflection: rig.deflection,
             noise_volts: DEFAULT_NOISE_VOLTS,
             delay_samples: 0,
             dropout_probability: 0.0,
             seed: 0,
         }
+    }
+
+    /// The settings of the deflection transducers' chain: their channels in
+    /// place of the length and rate ones, the same noise, delay and dropout,
+    /// a generator of their own (so adding them leaves the legs' readings as
+    /// they were).
+    pub fn deflection_chain(&self) -> Option<SensorSettings> {
+        let d = self.deflection?;
+        Some(SensorSettings {
+            length: d.deflection,
+            rate: d.rate,
+            seed: self.seed ^ 0xdef1_ec70,
+            ..*self
+        })
     }
 
     /// Checks ranges.
