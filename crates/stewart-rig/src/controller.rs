@@ -2,7 +2,7 @@
 
 use nalgebra::Vector6;
 
-use crate::sample::{SensorSample, ValveCommand};
+use crate::sample::{SampleFields, SensorSample, ValveCommand};
 
 /// The reference at one instant, in leg space.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,8 +39,33 @@ pub trait Controller {
     /// Back to the initial state (estimates, integrators).
     fn reset(&mut self);
 
+    /// The optional sample fields the controller cannot work without; the
+    /// step loop refuses a rig that lacks one before it touches the
+    /// outputs. None by default.
+    fn needs(&self) -> SampleFields {
+        SampleFields::default()
+    }
+
     /// Internal signals after the last update; none by default.
     fn signals(&self) -> Signals {
         Signals::default()
+    }
+}
+
+/// A borrowed controller is a controller: the loop stays generic while
+/// callers hold `&mut dyn Controller`. Every method forwards, `needs`
+/// included, so no wrapper loses a declaration.
+impl<C: Controller + ?Sized> Controller for &mut C {
+    fn update(&mut self, sample: &SensorSample, reference: &Reference) -> ValveCommand {
+        (**self).update(sample, reference)
+    }
+    fn reset(&mut self) {
+        (**self).reset()
+    }
+    fn needs(&self) -> SampleFields {
+        (**self).needs()
+    }
+    fn signals(&self) -> Signals {
+        (**self).signals()
     }
 }

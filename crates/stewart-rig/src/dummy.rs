@@ -8,7 +8,7 @@ use nalgebra::Vector6;
 
 use crate::lifecycle::{Call, transition};
 use crate::rig::{Lifecycle, Rig, RigError, RigInfo, Severity, Tick};
-use crate::sample::{SensorSample, ValveCommand};
+use crate::sample::{SampleFields, SensorSample, ValveCommand};
 
 /// A rig whose sensors read whatever [`DummyRig::sample`] holds and whose
 /// valves only record. `wait` advances the sample's time by one period, or
@@ -54,6 +54,7 @@ impl DummyRig {
             length_min: [0.5; 6],
             length_max: [0.75; 6],
             max_volts: 10.0,
+            provides: SampleFields::default(),
         };
         let sample = SensorSample {
             time: 0.0,

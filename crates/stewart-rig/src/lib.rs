@@ -25,7 +25,7 @@ pub mod supervisor;
 pub mod prelude {
     pub use crate::controller::{Controller, Reference, Signals};
     pub use crate::rig::{Lifecycle, Rig, RigError, RigInfo, Severity, Tick};
-    pub use crate::sample::{SensorSample, ValveCommand};
+    pub use crate::sample::{SampleFields, SensorSample, ValveCommand};
     pub use crate::step_loop::{LoopConfig, NoObserver, Observer, RunOutcome, RunReport, run};
     pub use crate::supervisor::{SafetyConfig, SafetyEvent, Supervisor};
 }

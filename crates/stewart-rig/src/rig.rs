@@ -19,7 +19,7 @@
 //! ([`crate::lifecycle::transition`]), which every implementation asks, and
 //! [`crate::lifecycle::check_conformance`] tests an implementation against it.
 
-use crate::sample::{SensorSample, ValveCommand};
+use crate::sample::{SampleFields, SensorSample, ValveCommand};
 
 /// Lifecycle state of a rig.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,6 +59,16 @@ pub enum RigError {
         /// The state the rig was in.
         state: Lifecycle,
     },
+    /// The controller needs a sample field the rig does not provide;
+    /// found before the rig is configured, so no output has moved.
+    #[error(
+        "the controller needs `SensorSample::{field}`, which this rig does not provide \
+         (refused before the rig was configured)"
+    )]
+    MissingSignal {
+        /// The field, by its name in `SensorSample`.
+        field: &'static str,
+    },
     /// The hardware (or the simulation behind it) failed.
     #[error("rig hardware: {message}")]
     Hardware {
@@ -73,7 +83,7 @@ impl RigError {
     /// What the error asks of the caller.
     pub fn severity(&self) -> Severity {
         match self {
-            RigError::Lifecycle { .. } => Severity::Stop,
+            RigError::Lifecycle { .. } | RigError::MissingSignal { .. } => Severity::Stop,
             RigError::Hardware { severity, .. } => *severity,
         }
     }
@@ -100,6 +110,8 @@ pub struct RigInfo {
     pub length_max: [f64; 6],
     /// Largest command the D/A takes [V].
     pub max_volts: f64,
+    /// The optional sample fields the rig fills.
+    pub provides: SampleFields,
 }
 
 /// A rig: the valve cards of a real platform, or a simulated plant behind the

@@ -26,6 +26,32 @@ pub struct SensorSample {
     pub supply_pressure: Option<f64>,
 }
 
+/// The optional fields of a [`SensorSample`]: which a rig fills
+/// ([`RigInfo::provides`](crate::rig::RigInfo)) and which a controller
+/// needs ([`Controller::needs`](crate::controller::Controller::needs)).
+/// Leg lengths and rates are always there.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SampleFields {
+    /// `deflection` and `deflection_rate`.
+    pub deflection: bool,
+    /// `chamber_pressure` and `supply_pressure`.
+    pub pressure: bool,
+}
+
+impl SampleFields {
+    /// The first field `needs` asks for that `self` does not provide, by
+    /// its name in [`SensorSample`].
+    pub fn first_missing(&self, needs: &SampleFields) -> Option<&'static str> {
+        if needs.deflection && !self.deflection {
+            Some("deflection")
+        } else if needs.pressure && !self.pressure {
+            Some("chamber_pressure")
+        } else {
+            None
+        }
+    }
+}
+
 /// The six valve commands, in the units the D/A drives: volts, ±10 V full
 /// scale. Zero is the safe output (valves centred).
 #[derive(Debug, Clone, Copy, PartialEq)]

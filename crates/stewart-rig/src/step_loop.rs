@@ -164,8 +164,10 @@ fn advance<R: Rig>(
 /// every case.
 ///
 /// # Errors
-/// [`RigError`] when the rig cannot be configured, activated or deactivated;
-/// faults during the run are reported in the [`RunReport`] instead.
+/// [`RigError::MissingSignal`], before anything is configured, when the
+/// controller needs a sample field the rig does not provide; [`RigError`]
+/// when the rig cannot be configured, activated or deactivated; faults
+/// during the run are reported in the [`RunReport`] instead.
 pub fn run<R: Rig, C: Controller>(
     rig: &mut Supervisor<R>,
     controller: &mut C,
@@ -174,6 +176,9 @@ pub fn run<R: Rig, C: Controller>(
     stop: &AtomicBool,
     observer: &mut dyn Observer,
 ) -> Result<RunReport, RigError> {
+    if let Some(field) = rig.info().provides.first_missing(&controller.needs()) {
+        return Err(RigError::MissingSignal { field });
+    }
     rig.configure()?;
     rig.activate()?;
     let period = rig.info().period;

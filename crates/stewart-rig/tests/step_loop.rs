@@ -181,3 +181,62 @@ fn a_slow_observer_off_the_loop_thread_does_not_hold_the_loop_up() {
     );
     assert_zeroed(&rig);
 }
+
+/// Needs the deflection the dummy does not report.
+struct NeedsDeflection;
+
+impl Controller for NeedsDeflection {
+    fn update(&mut self, _sample: &SensorSample, _reference: &Reference) -> ValveCommand {
+        ValveCommand::zero()
+    }
+    fn reset(&mut self) {}
+    fn needs(&self) -> SampleFields {
+        SampleFields {
+            deflection: true,
+            ..SampleFields::default()
+        }
+    }
+}
+
+#[test]
+fn a_controller_needing_what_the_rig_lacks_is_refused_before_any_call() {
+    let mut rig = Supervisor::new(DummyRig::example(), SafetyConfig::default());
+    let e = run(
+        &mut rig,
+        &mut NeedsDeflection,
+        &still,
+        &LoopConfig::new(0.1),
+        &AtomicBool::new(false),
+        &mut NoObserver,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            RigError::MissingSignal {
+                field: "deflection"
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("`SensorSample::deflection`"), "{e}");
+    // Nothing was configured, activated or written.
+    for call in [Call::Configure, Call::Activate, Call::Write] {
+        assert_eq!(rig.inner().calls(call), 0, "{call:?}");
+    }
+    // The same controller runs on a rig that provides the field.
+    let example = DummyRig::example();
+    let mut info = example.info();
+    info.provides.deflection = true;
+    let mut rig = Supervisor::new(DummyRig::new(info, example.sample), SafetyConfig::default());
+    let report = run(
+        &mut rig,
+        &mut NeedsDeflection,
+        &still,
+        &LoopConfig::new(0.1),
+        &AtomicBool::new(false),
+        &mut NoObserver,
+    )
+    .unwrap();
+    assert_eq!(report.outcome, RunOutcome::Completed);
+}

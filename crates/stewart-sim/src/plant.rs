@@ -6,6 +6,7 @@ use nalgebra::{Vector3, Vector6};
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_model::geometry::Geometry;
 use stewart_model::pose::{Pose, Twist};
+use stewart_rig::sample::SampleFields;
 
 use crate::actuator::hydraulic::{HydraulicActuators, HydraulicParameters, HydraulicTruth};
 use crate::actuator::{Actuators, PaperActuator, PaperActuatorParameters};
@@ -223,6 +224,14 @@ impl<M: Mechanics, A: Actuators> Plant<M, A> {
             rate: truth.actuator_velocity - truth.legs.rate,
         };
         Some(self.deflection_sensors.as_mut()?.sample(&deflection))
+    }
+
+    /// The optional sample fields this plant's sensors fill.
+    pub fn provides(&self) -> SampleFields {
+        SampleFields {
+            deflection: self.deflection_sensors.is_some(),
+            pressure: self.pressure_sensors.is_some(),
+        }
     }
 
     /// The deflection transducers' chain (fault injection), where there is one.

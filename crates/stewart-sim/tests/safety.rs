@@ -475,6 +475,7 @@ impl Rig for Recording {
             length_min: [0.5; 6],
             length_max: [0.75; 6],
             max_volts: 10.0,
+            provides: Default::default(),
         }
     }
     fn state(&self) -> Lifecycle {

@@ -114,7 +114,7 @@ pub fn run_rig<R: Rig>(
     let wall = Instant::now();
     let report = step_loop::run(
         &mut rig,
-        &mut BoxedController(controller),
+        &mut &mut *controller,
         &reference,
         config,
         stop,
@@ -208,19 +208,4 @@ pub fn run_scenario_with(
     );
     metrics.write(out)?;
     Ok(metrics)
-}
-
-/// A borrowed controller behind the trait, so the loop stays generic.
-struct BoxedController<'a>(&'a mut dyn Controller);
-
-impl Controller for BoxedController<'_> {
-    fn update(&mut self, sample: &SensorSample, reference: &Reference) -> ValveCommand {
-        self.0.update(sample, reference)
-    }
-    fn reset(&mut self) {
-        self.0.reset()
-    }
-    fn signals(&self) -> Signals {
-        self.0.signals()
-    }
 }

@@ -7,7 +7,7 @@ use stewart_model::geometry::Geometry;
 use stewart_model::kinematics::{ForwardKinematics, leg_jacobian};
 use stewart_model::pose::{Pose, Twist};
 use stewart_rig::controller::{Controller, Reference, Signals};
-use stewart_rig::sample::{SensorSample, ValveCommand};
+use stewart_rig::sample::{SampleFields, SensorSample, ValveCommand};
 
 use super::gains::AdaptiveGains;
 use super::lift::{jet6, lift2, twist2};
@@ -337,6 +337,15 @@ impl Controller for AdaptiveBackstepping {
         });
         ValveCommand {
             volts: tau / self.newtons_per_volt,
+        }
+    }
+
+    /// `z1` and `ż1` are the design's second state (eq. 1): the rig must
+    /// measure them.
+    fn needs(&self) -> SampleFields {
+        SampleFields {
+            deflection: true,
+            ..SampleFields::default()
         }
     }
 

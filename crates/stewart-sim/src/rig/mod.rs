@@ -176,6 +176,7 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
                 .iter()
                 .map(|c| c.volts_max)
                 .fold(f64::INFINITY, f64::min),
+            provides: self.plant.provides(),
         }
     }
 
