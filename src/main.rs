@@ -31,6 +31,8 @@ enum Command {
     Run(commands::run::Args),
     /// One scenario over a grid or a Monte Carlo of varied figures, in parallel.
     Sweep(commands::sweep::Args),
+    /// One scenario flown by several controllers side by side (and per sweep cell).
+    Compare(commands::compare::Args),
     /// The bench's own performance figures in one table.
     Bench(commands::bench::Args),
     /// Leg forces of a pose, velocity and acceleration (inverse dynamics).
@@ -47,6 +49,7 @@ fn main() -> ExitCode {
         Command::Run(args) => commands::run::run(&args),
         Command::Bench(args) => commands::bench::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
+        Command::Compare(args) => commands::compare::run(&args),
         Command::Dynamics(args) => commands::dynamics::run(&args),
         Command::Workspace(args) => commands::workspace::run(&args),
     };

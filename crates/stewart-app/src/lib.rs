@@ -1,7 +1,9 @@
 //! The Stewart bench as a library: scenario files checked into SI
 //! [`Scenario`]s, the runner that plays one on any [`Rig`](stewart_rig::rig::Rig)
 //! (a simulated one today, the valve cards later), the metrics and time
-//! series of a run, and, with the `rerun` feature, its Rerun recording.
+//! series of a run, and, with the `rerun` feature, its Rerun recording;
+//! sweeps over varied figures ([`sweep`]) and controllers side by side on
+//! the same plant ([`compare`]).
 //!
 //! The `stewart` command is a thin layer over this crate: flags, printing,
 //! exit codes.
@@ -17,6 +19,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod compare;
 pub mod model;
 pub mod perf;
 pub mod recording;

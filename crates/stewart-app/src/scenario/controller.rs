@@ -22,6 +22,29 @@ pub enum ControllerKind {
     AdaptiveBackstepping,
 }
 
+impl ControllerKind {
+    /// The built-in controllers, in the order `stewart compare` lists them.
+    pub const ALL: [ControllerKind; 3] = [
+        ControllerKind::AdaptiveBackstepping,
+        ControllerKind::Pid,
+        ControllerKind::ComputedTorque,
+    ];
+
+    /// The name scenario files and the command line use.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Pid => "pid",
+            ControllerKind::ComputedTorque => "computed-torque",
+            ControllerKind::AdaptiveBackstepping => "adaptive-backstepping",
+        }
+    }
+
+    /// The controller `name` names, if it is one.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
 /// `[controller]` checked.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct ControllerSettings {
@@ -32,25 +55,8 @@ pub(super) struct ControllerSettings {
     pub stiffness_estimate_factor: f64,
 }
 
-/// `[controller]` checked against the plant's actuators.
-pub(super) fn parse(
-    p: &Path,
-    c: &ControllerSection,
-    actuator: &ActuatorKind,
-) -> Result<ControllerSettings> {
-    let kind = match c.kind.as_str() {
-        "pid" => ControllerKind::Pid,
-        "computed-torque" => ControllerKind::ComputedTorque,
-        "adaptive-backstepping" => ControllerKind::AdaptiveBackstepping,
-        other => {
-            return Err(bad(
-                p,
-                "controller.kind",
-                format!("{other:?}"),
-                "expected \"pid\", \"computed-torque\" or \"adaptive-backstepping\"",
-            ));
-        }
-    };
+/// Refuses a controller the actuators cannot take.
+pub(super) fn check_fits(p: &Path, kind: ControllerKind, actuator: &ActuatorKind) -> Result<()> {
     if kind == ControllerKind::AdaptiveBackstepping && actuator.is_hydraulic() {
         return Err(bad(
             p,
@@ -60,6 +66,24 @@ pub(super) fn parse(
              hydraulic leg's Jm and Bm (docs/hydraulics.md)",
         ));
     }
+    Ok(())
+}
+
+/// `[controller]` checked against the plant's actuators.
+pub(super) fn parse(
+    p: &Path,
+    c: &ControllerSection,
+    actuator: &ActuatorKind,
+) -> Result<ControllerSettings> {
+    let kind = ControllerKind::from_name(&c.kind).ok_or_else(|| {
+        bad(
+            p,
+            "controller.kind",
+            format!("{:?}", c.kind),
+            "expected \"pid\", \"computed-torque\" or \"adaptive-backstepping\"",
+        )
+    })?;
+    check_fits(p, kind, actuator)?;
     let defaults = PidGains::default();
     let pid_gains = PidGains {
         proportional: positive(

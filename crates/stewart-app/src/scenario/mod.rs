@@ -92,6 +92,20 @@ pub struct Scenario {
 }
 
 impl Scenario {
+    /// The same scenario flown by the built-in controller `kind`: plant,
+    /// seed, sensors and rated model unchanged; the gains are the file's
+    /// for that kind where it gives them, the documented defaults otherwise.
+    ///
+    /// # Errors
+    /// A controller the plant's actuators cannot take.
+    pub fn with_controller(&self, kind: ControllerKind) -> Result<Scenario> {
+        controller::check_fits(&self.path, kind, &self.actuator)?;
+        Ok(Scenario {
+            controller: kind,
+            ..self.clone()
+        })
+    }
+
     /// Reads, checks and converts the scenario at `path`.
     ///
     /// # Errors
