@@ -18,8 +18,9 @@ use stewart_app::scenario::{ControllerKind, Scenario};
 pub struct Args {
     /// The scenario file.
     pub scenario: PathBuf,
-    /// The controllers, comma-separated: adaptive-backstepping, pid,
-    /// computed-torque. Default: every one the plant takes.
+    /// The controllers, comma-separated: adaptive-backstepping,
+    /// adaptive-fixed (its adaptation rates at zero), pid, computed-torque.
+    /// Default: every one the plant takes.
     #[arg(long, value_delimiter = ',')]
     pub controllers: Vec<String>,
     /// A varied figure `NAME=FROM..TO:COUNT`, as `stewart sweep` takes it:
@@ -60,8 +61,8 @@ pub fn run(args: &Args) -> Result<ExitCode> {
             .map(|name| {
                 ControllerKind::from_name(name).ok_or_else(|| {
                     anyhow!(
-                        "--controllers {name:?}: expected adaptive-backstepping, pid or \
-                         computed-torque"
+                        "--controllers {name:?}: expected adaptive-backstepping, \
+                         adaptive-fixed, pid or computed-torque"
                     )
                 })
             })

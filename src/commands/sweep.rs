@@ -12,8 +12,8 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
 use anyhow::{Context, Result, anyhow, bail};
-use stewart_app::scenario::Scenario;
 use stewart_app::scenario::vary::{Range, parse_range};
+use stewart_app::scenario::{ControllerKind, Scenario};
 use stewart_app::sweep::{self, Table, parse_shard};
 
 use crate::args::RerunArgs;
@@ -24,9 +24,14 @@ pub struct Args {
     /// The scenario file to vary (ignored with `--merge`).
     pub scenario: Option<PathBuf>,
     /// A varied figure `NAME=FROM..TO:COUNT`: payload_kg, f, radius_mm,
-    /// stiffness_factor, noise_v; gamma_r, gamma_k on adaptive-backstepping.
+    /// stiffness_factor, noise_v; gamma_r, gamma_k on adaptive-backstepping;
+    /// pid_kp, pid_ki, pid_kd on pid; ct_bandwidth on computed-torque.
     #[arg(long = "vary", value_name = "NAME=FROM..TO:COUNT")]
     pub vary: Vec<String>,
+    /// Fly the scenario with this built-in controller instead of its own
+    /// (same plant, seed, sensors and rated model), e.g. to tune a baseline.
+    #[arg(long, value_name = "NAME")]
+    pub controller: Option<String>,
     /// Draw this many seeded uniform samples in the ranges instead of the grid.
     #[arg(long, value_name = "N")]
     pub monte_carlo: Option<usize>,
@@ -64,7 +69,16 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         .scenario
         .as_ref()
         .ok_or_else(|| anyhow!("stewart sweep needs a scenario file (or --merge)"))?;
-    let base = Scenario::load(path)?;
+    let mut base = Scenario::load(path)?;
+    if let Some(name) = &args.controller {
+        let kind = ControllerKind::from_name(name).ok_or_else(|| {
+            anyhow!(
+                "--controller {name:?}: expected adaptive-backstepping, adaptive-fixed, pid or \
+                 computed-torque"
+            )
+        })?;
+        base = base.with_controller(kind)?;
+    }
     // The command line's ranges, or else the file's `[sweep]`.
     let (ranges, monte_carlo, seed): (Vec<Range>, _, _) = if args.vary.is_empty() {
         (

@@ -39,14 +39,19 @@ fn every_controller_flies_every_cell_and_the_table_is_written() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let table = json(&o);
     let rows = table["rows"].as_array().unwrap();
-    assert_eq!(rows.len(), 2 * 3);
+    assert_eq!(rows.len(), 2 * 4);
     assert_eq!(table["complete"], true);
     for (i, row) in rows.iter().enumerate() {
-        assert_eq!(row["cell"], i / 3);
-        assert_eq!(row["payload_kg"], if i < 3 { 0.0 } else { 500.0 });
+        assert_eq!(row["cell"], i / 4);
+        assert_eq!(row["payload_kg"], if i < 4 { 0.0 } else { 500.0 });
         assert_eq!(
             row["controller"],
-            ["adaptive-backstepping", "pid", "computed-torque"][i % 3]
+            [
+                "adaptive-backstepping",
+                "adaptive-fixed",
+                "pid",
+                "computed-torque"
+            ][i % 4]
         );
         assert!(row["worst_rms_leg_error_mm"].as_f64().unwrap() > 0.0);
         assert!(row["command_rms_step_v"].as_f64().is_some());
@@ -59,7 +64,7 @@ fn every_controller_flies_every_cell_and_the_table_is_written() {
     let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert!(lines[0].starts_with("cell,payload_kg,controller,pass,outcome,worst_rms_leg_error_mm"));
-    assert_eq!(lines.len(), 7);
+    assert_eq!(lines.len(), 9);
     // The same cell, plant and start for each controller: after the first
     // period the legs are where they started whatever the command did
     // (time, desired and true length of leg 1; the forces are the

@@ -31,14 +31,15 @@ pub struct PidGains {
 }
 
 impl Default for PidGains {
-    /// Tuned on the reference rig's paper model: crossover near 30 rad/s on
-    /// the heaviest leg mode (5100 kg), well under the 88 rad/s compliance
-    /// mode; integral corner a decade lower.
+    /// The best of the tuning sweeps on `paper-circle.toml`
+    /// (`docs/baselines.md`, with the commands that reproduce them): the
+    /// lowest worst-leg RMS error with the command slew-limited in at most
+    /// 1% of the periods.
     fn default() -> Self {
         Self {
-            proportional: 4.0e6,
-            integral: 2.0e7,
-            derivative: 1.5e5,
+            proportional: 3.0e6,
+            integral: 2.5e7,
+            derivative: 5.0e4,
             integral_limit: 2000.0,
         }
     }

@@ -1,7 +1,7 @@
 //! The scenario's built-in controller, with the rated model it is given.
 
 use stewart_control::adaptive::{AdaptiveBackstepping, Estimates};
-use stewart_control::computed_torque::{ComputedTorque, ComputedTorqueGains};
+use stewart_control::computed_torque::ComputedTorque;
 use stewart_control::pid::LegPid;
 use stewart_model::dynamics::RigidBodyModel;
 use stewart_rig::controller::Controller;
@@ -22,10 +22,10 @@ pub fn controller_for(scenario: &Scenario) -> Box<dyn Controller> {
         )),
         ControllerKind::ComputedTorque => Box::new(ComputedTorque::new(
             nominal,
-            ComputedTorqueGains::default(),
+            scenario.ct_gains,
             scenario.newtons_per_volt,
         )),
-        ControllerKind::AdaptiveBackstepping => {
+        ControllerKind::AdaptiveBackstepping | ControllerKind::AdaptiveFixed => {
             // The rig's rated actuator figures, from its description.
             let rating = &scenario.rig.rating;
             let theta = nominal.parameters().theta;
@@ -35,10 +35,15 @@ pub fn controller_for(scenario: &Scenario) -> Box<dyn Controller> {
                 rating.actuator_inertia,
                 rating.actuator_damping,
             );
+            let gains = if scenario.controller == ControllerKind::AdaptiveFixed {
+                scenario.adaptive_gains.without_adaptation()
+            } else {
+                scenario.adaptive_gains
+            };
             // Adaptation rates scale with the rated parameters too.
             Box::new(AdaptiveBackstepping::new(
                 rated.clone(),
-                scenario.adaptive_gains,
+                gains,
                 initial,
                 &theta,
                 scenario.newtons_per_volt,

@@ -5,6 +5,7 @@ use std::path::Path;
 
 use anyhow::Result;
 use stewart_control::adaptive::AdaptiveGains;
+use stewart_control::computed_torque::{ComputedTorqueGains, DEFAULT_BANDWIDTH};
 use stewart_control::pid::PidGains;
 
 use super::checks::{bad, non_negative, positive};
@@ -20,12 +21,16 @@ pub enum ControllerKind {
     ComputedTorque,
     /// The paper's adaptive backstepping controller.
     AdaptiveBackstepping,
+    /// The same law with every adaptation rate at zero: it keeps its initial
+    /// estimates (the ablation that shows what adaptation buys).
+    AdaptiveFixed,
 }
 
 impl ControllerKind {
     /// The built-in controllers, in the order `stewart compare` lists them.
-    pub const ALL: [ControllerKind; 3] = [
+    pub const ALL: [ControllerKind; 4] = [
         ControllerKind::AdaptiveBackstepping,
+        ControllerKind::AdaptiveFixed,
         ControllerKind::Pid,
         ControllerKind::ComputedTorque,
     ];
@@ -36,7 +41,16 @@ impl ControllerKind {
             ControllerKind::Pid => "pid",
             ControllerKind::ComputedTorque => "computed-torque",
             ControllerKind::AdaptiveBackstepping => "adaptive-backstepping",
+            ControllerKind::AdaptiveFixed => "adaptive-fixed",
         }
+    }
+
+    /// The adaptive backstepping law, adapting or not.
+    pub fn is_adaptive(self) -> bool {
+        matches!(
+            self,
+            ControllerKind::AdaptiveBackstepping | ControllerKind::AdaptiveFixed
+        )
     }
 
     /// The controller `name` names, if it is one.
@@ -50,6 +64,7 @@ impl ControllerKind {
 pub(super) struct ControllerSettings {
     pub kind: ControllerKind,
     pub pid_gains: PidGains,
+    pub ct_gains: ComputedTorqueGains,
     pub adaptive_gains: AdaptiveGains,
     pub newtons_per_volt: f64,
     pub stiffness_estimate_factor: f64,
@@ -57,11 +72,11 @@ pub(super) struct ControllerSettings {
 
 /// Refuses a controller the actuators cannot take.
 pub(super) fn check_fits(p: &Path, kind: ControllerKind, actuator: &ActuatorKind) -> Result<()> {
-    if kind == ControllerKind::AdaptiveBackstepping && actuator.is_hydraulic() {
+    if kind.is_adaptive() && actuator.is_hydraulic() {
         return Err(bad(
             p,
             "controller.kind",
-            "\"adaptive-backstepping\"",
+            format!("{:?}", kind.name()),
             "needs plant.actuator = \"paper\": its (1b) estimates and bounds do not fit a \
              hydraulic leg's Jm and Bm (docs/hydraulics.md)",
         ));
@@ -80,7 +95,7 @@ pub(super) fn parse(
             p,
             "controller.kind",
             format!("{:?}", c.kind),
-            "expected \"pid\", \"computed-torque\" or \"adaptive-backstepping\"",
+            "expected \"pid\", \"computed-torque\", \"adaptive-backstepping\" or \"adaptive-fixed\"",
         )
     })?;
     check_fits(p, kind, actuator)?;
@@ -103,7 +118,7 @@ pub(super) fn parse(
         )?,
         integral_limit: defaults.integral_limit,
     };
-    if kind != ControllerKind::AdaptiveBackstepping {
+    if !kind.is_adaptive() {
         for (field, value) in [
             ("adaptive_rigid_body_rate", c.adaptive_rigid_body_rate),
             (
@@ -159,9 +174,16 @@ pub(super) fn parse(
             "must be within 0.4…2 (above the estimates' lower bound)",
         ));
     }
+    let ct_gains = ComputedTorqueGains::from_bandwidth(positive(
+        p,
+        "controller.computed_torque_bandwidth_rad_s",
+        c.computed_torque_bandwidth_rad_s
+            .unwrap_or(DEFAULT_BANDWIDTH),
+    )?);
     Ok(ControllerSettings {
         kind,
         pid_gains,
+        ct_gains,
         adaptive_gains,
         newtons_per_volt,
         stiffness_estimate_factor,

@@ -175,6 +175,10 @@ pub struct ControllerSection {
     /// fraction of the true stiffness. Default 1.
     #[serde(default)]
     pub stiffness_estimate_factor: Option<f64>,
+    /// Computed torque's bandwidth ω [rad/s]: the triple pole at −ω
+    /// (`ComputedTorqueGains::from_bandwidth`); the tuned default if absent.
+    #[serde(default)]
+    pub computed_torque_bandwidth_rad_s: Option<f64>,
     /// PID proportional gain [N/m]; the paper-model tuning if absent.
     #[serde(default)]
     pub pid_proportional_n_per_m: Option<f64>,

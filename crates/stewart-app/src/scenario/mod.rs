@@ -22,6 +22,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow};
 use stewart_control::adaptive::AdaptiveGains;
+use stewart_control::computed_torque::ComputedTorqueGains;
 use stewart_control::pid::PidGains;
 use stewart_control::trajectory::Trajectory;
 use stewart_model::geometry::Geometry;
@@ -73,6 +74,8 @@ pub struct Scenario {
     pub newtons_per_volt: f64,
     /// PID gains.
     pub pid_gains: PidGains,
+    /// Computed-torque gains.
+    pub ct_gains: ComputedTorqueGains,
     /// Adaptive backstepping gains: the defaults with the file's rates.
     pub adaptive_gains: AdaptiveGains,
     /// Initial stiffness estimates over the true stiffness.
@@ -178,6 +181,7 @@ impl Scenario {
             controller: control.kind,
             newtons_per_volt: control.newtons_per_volt,
             pid_gains: control.pid_gains,
+            ct_gains: control.ct_gains,
             adaptive_gains: control.adaptive_gains,
             stiffness_estimate_factor: control.stiffness_estimate_factor,
             sensor_noise: sensors.noise,

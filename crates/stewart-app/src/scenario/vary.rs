@@ -2,6 +2,7 @@
 //! checked again (ranges, workspace, acceleration envelope).
 
 use anyhow::{Result, anyhow, bail};
+use stewart_control::computed_torque::ComputedTorqueGains;
 use stewart_control::trajectory::Trajectory;
 
 use std::path::Path;
@@ -12,7 +13,7 @@ use super::trajectory::check_envelope;
 use super::{ControllerKind, Scenario};
 
 /// The figures a sweep may vary, with their units.
-pub const VARIABLES: [(&str, &str); 7] = [
+pub const VARIABLES: [(&str, &str); 11] = [
     ("payload_kg", "true payload mass [kg]"),
     ("f", "circle angular frequency [rad/s] (table2-circle)"),
     ("radius_mm", "circle radius [mm] (table2-circle)"),
@@ -28,6 +29,13 @@ pub const VARIABLES: [(&str, &str); 7] = [
     (
         "gamma_k",
         "adaptive backstepping: stiffness adaptation rate Γ_k [N/m³]",
+    ),
+    ("pid_kp", "PID: proportional gain [N/m]"),
+    ("pid_ki", "PID: integral gain [N/(m·s)]"),
+    ("pid_kd", "PID: derivative gain [N·s/m]"),
+    (
+        "ct_bandwidth",
+        "computed torque: bandwidth ω of the triple pole [rad/s]",
     ),
 ];
 
@@ -179,6 +187,31 @@ impl Scenario {
                 } else {
                     s.adaptive_gains.gamma_k = value;
                 }
+            }
+            "pid_kp" | "pid_ki" | "pid_kd" => {
+                if s.controller != ControllerKind::Pid {
+                    bail!("{p}: --vary {name}: the scenario's controller is not pid");
+                }
+                let positive_only = name == "pid_kp";
+                if !(value.is_finite() && (value > 0.0 || (!positive_only && value == 0.0))) {
+                    bail!("{p}: --vary {name} = {value}: must be finite and ≥ 0 (> 0 for pid_kp)");
+                }
+                match name {
+                    "pid_kp" => s.pid_gains.proportional = value,
+                    "pid_ki" => s.pid_gains.integral = value,
+                    _ => s.pid_gains.derivative = value,
+                }
+            }
+            "ct_bandwidth" => {
+                if s.controller != ControllerKind::ComputedTorque {
+                    bail!(
+                        "{p}: --vary ct_bandwidth: the scenario's controller is not computed-torque"
+                    );
+                }
+                if !(value.is_finite() && value > 0.0 && value <= 1000.0) {
+                    bail!("{p}: --vary ct_bandwidth = {value}: must be within (0, 1000] rad/s");
+                }
+                s.ct_gains = ComputedTorqueGains::from_bandwidth(value);
             }
             other => {
                 let known: Vec<&str> = VARIABLES.iter().map(|v| v.0).collect();

@@ -76,3 +76,19 @@ impl Default for AdaptiveGains {
         }
     }
 }
+
+impl AdaptiveGains {
+    /// The same gains with every adaptation rate (γ_r, Γ_k, Γ_k2, γ_j,
+    /// γ_b) at zero: the law on its initial estimates, for the ablation that
+    /// shows what adaptation buys.
+    pub fn without_adaptation(self) -> Self {
+        Self {
+            gamma_r: 0.0,
+            gamma_k: 0.0,
+            gamma_k2: 0.0,
+            gamma_j: 0.0,
+            gamma_b: 0.0,
+            ..self
+        }
+    }
+}
