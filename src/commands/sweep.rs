@@ -24,7 +24,8 @@ pub struct Args {
     /// The scenario file to vary (ignored with `--merge`).
     pub scenario: Option<PathBuf>,
     /// A varied figure `NAME=FROM..TO:COUNT`: payload_kg, f, radius_mm,
-    /// stiffness_factor, noise_v; gamma_r, gamma_k on adaptive-backstepping;
+    /// stiffness_factor, noise_v; gamma_r, gamma_k, gamma_k2 on
+    /// adaptive-backstepping;
     /// pid_kp, pid_ki, pid_kd on pid; ct_bandwidth on computed-torque.
     #[arg(long = "vary", value_name = "NAME=FROM..TO:COUNT")]
     pub vary: Vec<String>,

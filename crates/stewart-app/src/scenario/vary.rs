@@ -13,7 +13,7 @@ use super::trajectory::check_envelope;
 use super::{ControllerKind, Scenario};
 
 /// The figures a sweep may vary, with their units.
-pub const VARIABLES: [(&str, &str); 11] = [
+pub const VARIABLES: [(&str, &str); 12] = [
     ("payload_kg", "true payload mass [kg]"),
     ("f", "circle angular frequency [rad/s] (table2-circle)"),
     ("radius_mm", "circle radius [mm] (table2-circle)"),
@@ -29,6 +29,10 @@ pub const VARIABLES: [(&str, &str); 11] = [
     (
         "gamma_k",
         "adaptive backstepping: stiffness adaptation rate Γ_k [N/m³]",
+    ),
+    (
+        "gamma_k2",
+        "adaptive backstepping: control-law stiffness adaptation rate Γ_k2",
     ),
     ("pid_kp", "PID: proportional gain [N/m]"),
     ("pid_ki", "PID: integral gain [N/(m·s)]"),
@@ -173,7 +177,7 @@ impl Scenario {
                 }
                 s.sensor_noise = value;
             }
-            "gamma_r" | "gamma_k" => {
+            "gamma_r" | "gamma_k" | "gamma_k2" => {
                 if s.controller != ControllerKind::AdaptiveBackstepping {
                     bail!(
                         "{p}: --vary {name}: the scenario's controller is not adaptive-backstepping"
@@ -182,10 +186,10 @@ impl Scenario {
                 if !(value.is_finite() && value >= 0.0) {
                     bail!("{p}: --vary {name} = {value}: must be ≥ 0");
                 }
-                if name == "gamma_r" {
-                    s.adaptive_gains.gamma_r = value;
-                } else {
-                    s.adaptive_gains.gamma_k = value;
+                match name {
+                    "gamma_r" => s.adaptive_gains.gamma_r = value,
+                    "gamma_k" => s.adaptive_gains.gamma_k = value,
+                    _ => s.adaptive_gains.gamma_k2 = value,
                 }
             }
             "pid_kp" | "pid_ki" | "pid_kd" => {
