@@ -39,6 +39,13 @@ pub trait Controller {
     /// Back to the initial state (estimates, integrators).
     fn reset(&mut self);
 
+    /// The command the valves actually got this period, after the
+    /// supervisor's saturation and slew limits [V]: a controller with
+    /// integrators or adaptation learns from it what it could not apply
+    /// (anti-windup). Called after every controlled write; ignored by
+    /// default.
+    fn applied(&mut self, _command: &ValveCommand) {}
+
     /// The optional sample fields the controller cannot work without; the
     /// step loop refuses a rig that lacks one before it touches the
     /// outputs. None by default.
@@ -61,6 +68,9 @@ impl<C: Controller + ?Sized> Controller for &mut C {
     }
     fn reset(&mut self) {
         (**self).reset()
+    }
+    fn applied(&mut self, command: &ValveCommand) {
+        (**self).applied(command)
     }
     fn needs(&self) -> SampleFields {
         (**self).needs()

@@ -244,6 +244,7 @@ pub fn run<R: Rig, C: Controller>(
             rig_error(rig, sample.time, &e);
             break;
         }
+        controller.applied(&rig.applied_command());
         let took = started.elapsed().as_secs_f64();
         report.worst_period = report.worst_period.max(took);
         if took > period {

@@ -240,3 +240,37 @@ fn a_controller_needing_what_the_rig_lacks_is_refused_before_any_call() {
     .unwrap();
     assert_eq!(report.outcome, RunOutcome::Completed);
 }
+
+/// Asks for 10 V and remembers what the valves got.
+#[derive(Default)]
+struct Remembers(Vec<f64>);
+
+impl Controller for Remembers {
+    fn update(&mut self, _sample: &SensorSample, _reference: &Reference) -> ValveCommand {
+        ValveCommand {
+            volts: Vector6::repeat(10.0),
+        }
+    }
+    fn reset(&mut self) {}
+    fn applied(&mut self, command: &ValveCommand) {
+        self.0.push(command.volts[0]);
+    }
+}
+
+#[test]
+fn the_controller_learns_the_command_the_supervisor_let_through() {
+    let mut rig = Supervisor::new(DummyRig::example(), SafetyConfig::default());
+    let mut controller = Remembers::default();
+    run(
+        &mut rig,
+        &mut controller,
+        &still,
+        &LoopConfig::new(0.01),
+        &AtomicBool::new(false),
+        &mut NoObserver,
+    )
+    .unwrap();
+    // The slew limit's ramp, 2 V a period, then full scale.
+    assert_eq!(&controller.0[..6], &[2.0, 4.0, 6.0, 8.0, 10.0, 10.0]);
+    assert_eq!(controller.0.len(), 10);
+}

@@ -9,6 +9,7 @@ use stewart_model::pose::{Pose, Twist};
 use stewart_rig::controller::{Controller, Reference, Signals};
 use stewart_rig::sample::{SampleFields, SensorSample, ValveCommand};
 
+use super::bounds::EstimateBounds;
 use super::gains::AdaptiveGains;
 use super::lift::{jet6, lift2, twist2};
 use crate::length_filter::LengthFilter;
@@ -87,6 +88,11 @@ pub struct AdaptiveBackstepping {
     /// `K_s = κ M̄` [N·s/m].
     damping: Matrix6<f64>,
     length_filter: LengthFilter,
+    bounds: EstimateBounds,
+    /// The command the last update asked for [V].
+    requested: Option<Vector6<f64>>,
+    /// The supervisor clipped the last command: the update laws rest.
+    clipped: bool,
 }
 
 /// What the last update saw, for [`Controller::signals`].
@@ -152,7 +158,11 @@ impl AdaptiveBackstepping {
                 )
                 .expect("the neutral pose is regular")
                 .mass;
+        let bounds = EstimateBounds::new(rated, &scale, &initial, &gains);
         Self {
+            bounds,
+            requested: None,
+            clipped: false,
             damping: rated_inertia * gains.damping_rate,
             length_filter: LengthFilter::new(gains.length_filter_crossover),
             gains,
@@ -258,14 +268,17 @@ impl Controller for AdaptiveBackstepping {
         let z1d = u1.component_div(&k);
         let gamma_r = self.scale.map(|v| v * v * gains.gamma_r);
         let (yt_s, y1t_s) = y_d.transpose_times(&s);
-        let theta_dot = -yt_s.component_mul(&gamma_r);
-        let psi = z1.component_mul(&s) * gains.gamma_k;
+        // While the command was clipped the laws rest: the error is the
+        // limits', not the parameters' (anti-windup).
+        let adapt = if self.clipped { 0.0 } else { 1.0 };
+        let theta_dot = -yt_s.component_mul(&gamma_r) * adapt;
+        let psi = z1.component_mul(&s) * (gains.gamma_k * adapt);
         let k_dot = Vector6::from_fn(|i, _| scalar(&self.projection, k[i], psi[i]));
 
         let e3 = q_dddot - r.leg[3];
         let s2 = e3 + e2 * lambda;
-        let theta_ddot = -(y1t_s + y_d.transpose_times(&s1).0).component_mul(&gamma_r);
-        let psi_dot = (z1_dot.component_mul(&s) + z1.component_mul(&s1)) * gains.gamma_k;
+        let theta_ddot = -(y1t_s + y_d.transpose_times(&s1).0).component_mul(&gamma_r) * adapt;
+        let psi_dot = (z1_dot.component_mul(&s) + z1.component_mul(&s1)) * (gains.gamma_k * adapt);
         let k_ddot = Vector6::from_fn(|i, _| {
             scalar_rate(&self.projection, k[i], k_dot[i], psi[i], psi_dot[i])
         });
@@ -305,7 +318,7 @@ impl Controller for AdaptiveBackstepping {
         let tau = est.actuator_inertia.component_mul(&accel) - z2_err * gains.k_z2 - z1_err * c
             + est.actuator_damping.component_mul(&qm_dot)
             + est.stiffness_control.component_mul(&z1);
-        let j_update = -accel.component_mul(&z2_err) * gains.gamma_j;
+        let j_update = -accel.component_mul(&z2_err) * (gains.gamma_j * adapt);
         let j_dot = Vector6::from_fn(|i, _| {
             scalar(
                 &self.inertia_projection,
@@ -313,8 +326,8 @@ impl Controller for AdaptiveBackstepping {
                 j_update[i],
             )
         });
-        let b_dot = -qm_dot.component_mul(&z2_err) * gains.gamma_b;
-        let k2_update = -z1.component_mul(&z2_err) * gains.gamma_k2;
+        let b_dot = -qm_dot.component_mul(&z2_err) * (gains.gamma_b * adapt);
+        let k2_update = -z1.component_mul(&z2_err) * (gains.gamma_k2 * adapt);
         let k2_dot = Vector6::from_fn(|i, _| {
             scalar(&self.projection, est.stiffness_control[i], k2_update[i])
         });
@@ -326,6 +339,7 @@ impl Controller for AdaptiveBackstepping {
         next.stiffness_control += k2_dot * dt;
         next.actuator_inertia += j_dot * dt;
         next.actuator_damping += b_dot * dt;
+        self.bounds.clamp(next);
 
         self.last = Some(LastUpdate {
             q,
@@ -335,9 +349,16 @@ impl Controller for AdaptiveBackstepping {
             z1_err,
             z2_err,
         });
-        ValveCommand {
-            volts: tau / self.newtons_per_volt,
-        }
+        let volts = tau / self.newtons_per_volt;
+        self.requested = Some(volts);
+        ValveCommand { volts }
+    }
+
+    fn applied(&mut self, command: &ValveCommand) {
+        // Clipped where the valves got other than asked, beyond rounding.
+        self.clipped = self
+            .requested
+            .is_some_and(|asked| (asked - command.volts).amax() > 1e-9);
     }
 
     /// `z1` and `ż1` are the design's second state (eq. 1): the rig must
@@ -351,6 +372,8 @@ impl Controller for AdaptiveBackstepping {
 
     fn reset(&mut self) {
         self.estimates = self.initial.clone();
+        self.requested = None;
+        self.clipped = false;
         self.last_time = None;
         self.last = None;
         self.length_filter.reset();

@@ -11,7 +11,14 @@
 //! variables, with `Ẏ_d`, `Ÿ_d`, `J̇`, `J̈` and the model's rates by dual
 //! numbers; the unmeasured link acceleration is the estimated model's
 //! `q̈̂ = M̂⁻¹ (K̂ z1 − Ĉ q̇ − Ĝ)` (deviation D2).
+//!
+//! Robustness beyond the paper: every estimate stays in a box
+//! ([`bounds`]), and the update laws stop while the supervisor clips the
+//! command (the controller learns the applied command through
+//! [`Controller::applied`](stewart_rig::controller::Controller::applied)):
+//! an error the valves could not act on is no evidence about the parameters.
 
+pub mod bounds;
 mod controller;
 mod gains;
 mod lift;
