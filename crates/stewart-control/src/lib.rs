@@ -4,12 +4,14 @@
 //! - [`projection`]: the smooth projection of the seed paper's Section III;
 //! - [`pid`]: independent per-leg PID with gravity feedforward, the baseline
 //!   rigs ship with;
-//! - [`computed_torque`]: computed torque with nominal parameters;
-//! - [`length_filter`]: leg lengths from the length and rate channels.
+//! - [`computed_torque`]: computed torque on the rated model, with integral action;
+//! - [`length_filter`]: leg lengths from the length and rate channels;
+//! - [`deflection`]: `z1` and `ż1` from a hydraulic rig's chamber pressures.
 #![warn(missing_docs)]
 
 pub mod adaptive;
 pub mod computed_torque;
+pub mod deflection;
 pub mod estimator;
 pub mod jet;
 pub mod length_filter;

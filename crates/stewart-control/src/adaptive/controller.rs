@@ -12,6 +12,7 @@ use stewart_rig::sample::{SampleFields, SensorSample, ValveCommand};
 use super::bounds::EstimateBounds;
 use super::gains::AdaptiveGains;
 use super::lift::{jet6, lift2, twist2};
+use crate::deflection::DeflectionEstimator;
 use crate::length_filter::LengthFilter;
 use crate::projection::SmoothProjection;
 
@@ -93,6 +94,8 @@ pub struct AdaptiveBackstepping {
     requested: Option<Vector6<f64>>,
     /// The supervisor clipped the last command: the update laws rest.
     clipped: bool,
+    /// Where the rig has pressures in place of deflection transducers.
+    pressures: Option<DeflectionEstimator>,
 }
 
 /// What the last update saw, for [`Controller::signals`].
@@ -163,6 +166,7 @@ impl AdaptiveBackstepping {
             bounds,
             requested: None,
             clipped: false,
+            pressures: None,
             damping: rated_inertia * gains.damping_rate,
             length_filter: LengthFilter::new(gains.length_filter_crossover),
             gains,
@@ -186,6 +190,14 @@ impl AdaptiveBackstepping {
             last_time: None,
             last: None,
         }
+    }
+
+    /// Takes `z1`, `ż1` from the chamber pressures through `estimator` on
+    /// a rig without deflection transducers; the controller then needs the
+    /// pressures instead.
+    pub fn with_pressure_deflection(mut self, estimator: DeflectionEstimator) -> Self {
+        self.pressures = Some(estimator);
+        self
     }
 
     /// The current estimates.
@@ -231,7 +243,11 @@ impl AdaptiveBackstepping {
 impl Controller for AdaptiveBackstepping {
     fn update(&mut self, sample: &SensorSample, r: &Reference) -> ValveCommand {
         let gains = self.gains;
-        let (Some(z1), Some(z1_dot)) = (sample.deflection, sample.deflection_rate) else {
+        let measured = match (sample.deflection, sample.deflection_rate) {
+            (Some(z1), Some(rate)) => Some((z1, rate)),
+            _ => self.pressures.as_mut().and_then(|p| p.update(sample)),
+        };
+        let Some((z1, z1_dot)) = measured else {
             // Without z1 the design has nothing to stand on: a NaN makes the
             // supervisor park.
             return ValveCommand {
@@ -361,12 +377,13 @@ impl Controller for AdaptiveBackstepping {
             .is_some_and(|asked| (asked - command.volts).amax() > 1e-9);
     }
 
-    /// `z1` and `ż1` are the design's second state (eq. 1): the rig must
-    /// measure them.
+    /// `z1` and `ż1` are the design's second state (eq. 1): measured by the
+    /// rig, or estimated from its pressures.
     fn needs(&self) -> SampleFields {
+        let pressures = self.pressures.is_some();
         SampleFields {
-            deflection: true,
-            ..SampleFields::default()
+            deflection: !pressures,
+            pressure: pressures,
         }
     }
 
@@ -374,6 +391,9 @@ impl Controller for AdaptiveBackstepping {
         self.estimates = self.initial.clone();
         self.requested = None;
         self.clipped = false;
+        if let Some(p) = &mut self.pressures {
+            p.reset();
+        }
         self.last_time = None;
         self.last = None;
         self.length_filter.reset();

@@ -44,6 +44,10 @@ struct RatingSection {
     leg_stiffness_n_per_m: f64,
     actuator_inertia_kg: f64,
     actuator_damping_n_s_per_m: f64,
+    #[serde(default)]
+    cylinder_bore_m: Option<f64>,
+    #[serde(default)]
+    cylinder_rod_m: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -117,6 +121,28 @@ pub(super) fn parse(text: &str, file: &str) -> Result<RigDescription, Descriptio
             "rating.actuator_damping_n_s_per_m",
             f.rating.actuator_damping_n_s_per_m,
         )?,
+        cylinder: match (f.rating.cylinder_bore_m, f.rating.cylinder_rod_m) {
+            (None, None) => None,
+            (Some(bore), Some(rod)) => {
+                let bore = check.positive("rating.cylinder_bore_m", bore)?;
+                let rod = check.positive("rating.cylinder_rod_m", rod)?;
+                if rod >= bore {
+                    return Err(check.bad(
+                        "rating.cylinder_rod_m",
+                        rod,
+                        format!("must be below the bore, {bore} m"),
+                    ));
+                }
+                Some((bore, rod))
+            }
+            _ => {
+                return Err(check.bad(
+                    "rating.cylinder_bore_m, rating.cylinder_rod_m",
+                    "one given",
+                    "give both or neither",
+                ));
+            }
+        },
     };
     let cards = cards(&check, &f.card)?;
     let mut used = Vec::new();

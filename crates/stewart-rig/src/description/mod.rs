@@ -30,6 +30,10 @@ pub struct ActuatorRating {
     pub actuator_inertia: f64,
     /// Actuator-side damping `Bm` [N·s/m].
     pub actuator_damping: f64,
+    /// The cylinders' bore and rod diameters [m], where the rig is
+    /// hydraulic: what a controller needs to turn chamber pressures into
+    /// leg force.
+    pub cylinder: Option<(f64, f64)>,
 }
 
 /// The chamber and supply pressure channels of a rig that has them.
