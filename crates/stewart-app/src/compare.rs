@@ -4,16 +4,38 @@
 //! `compare.csv` and `compare.json`.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::{Context, Result};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::runner::{RunHooks, run_scenario};
+use stewart_rig::controller::Controller;
+
+use crate::runner::{RunHooks, run_scenario, run_scenario_with};
 use crate::scenario::vary::Range;
 use crate::scenario::{ControllerKind, Scenario};
 use crate::sweep::{self, NOT_RUN};
+
+/// Builds a caller's controller for a scenario (each run gets its own).
+pub type Factory = Arc<dyn Fn(&Scenario) -> Box<dyn Controller> + Send + Sync>;
+
+/// A controller of the caller's in a comparison: its name in the table and
+/// how to build it for each run's scenario (its rated model, its rig).
+#[derive(Clone)]
+pub struct Custom {
+    /// Its name in the table and in the output folders.
+    pub name: String,
+    /// Builds it for a run.
+    pub build: Factory,
+}
+
+impl std::fmt::Debug for Custom {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Custom").field("name", &self.name).finish()
+    }
+}
 
 /// One run of a comparison: a cell of the sweep (0 without one), the varied
 /// figures' values there, the controller, the scenario it flies.
@@ -27,6 +49,8 @@ pub struct Entry {
     pub controller: String,
     /// The scenario as that controller flies it.
     pub scenario: Scenario,
+    /// The caller's controller, where it is not a built-in one.
+    pub custom: Option<Custom>,
 }
 
 /// The runs comparing `controllers` on `base`, over the cells of `ranges`
@@ -43,6 +67,29 @@ pub fn plan(
     monte_carlo: Option<usize>,
     seed: u64,
 ) -> Result<Vec<Entry>> {
+    plan_with(base, &[], controllers, ranges, monte_carlo, seed)
+}
+
+/// [`plan`] with the caller's controllers `custom` first in every cell,
+/// on exactly the scenario the built-in ones fly.
+///
+/// # Errors
+/// As [`plan`], and a custom name that repeats one of the others.
+pub fn plan_with(
+    base: &Scenario,
+    custom: &[Custom],
+    controllers: &[ControllerKind],
+    ranges: &[Range],
+    monte_carlo: Option<usize>,
+    seed: u64,
+) -> Result<Vec<Entry>> {
+    let mut names: Vec<&str> = custom.iter().map(|c| c.name.as_str()).collect();
+    names.extend(controllers.iter().map(|k| k.name()));
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            anyhow::bail!("compare: controller name {n:?} given twice");
+        }
+    }
     let cells: Vec<(usize, Vec<f64>, Scenario)> = if ranges.is_empty() {
         vec![(0, Vec::new(), base.clone())]
     } else {
@@ -53,6 +100,17 @@ pub fn plan(
     };
     let mut entries = Vec::new();
     for (cell, values, scenario) in cells {
+        for c in custom {
+            let mut s = scenario.clone();
+            s.name = format!("{}-{}", scenario.name, c.name);
+            entries.push(Entry {
+                cell,
+                values: values.clone(),
+                controller: c.name.clone(),
+                scenario: s,
+                custom: Some(c.clone()),
+            });
+        }
         for kind in controllers {
             let mut s = scenario.with_controller(*kind)?;
             s.name = format!("{}-{}", scenario.name, kind.name());
@@ -61,6 +119,7 @@ pub fn plan(
                 values: values.clone(),
                 controller: kind.name().to_owned(),
                 scenario: s,
+                custom: None,
             });
         }
     }
@@ -108,7 +167,15 @@ pub fn run_all<'a>(
                 realtime: false,
             };
             let dir = entry_dir(out, entry, sweep);
-            let m = run_scenario(&entry.scenario, &dir, stop, &mut hooks)?;
+            let m = match &entry.custom {
+                // The same runner as the built-in controllers: only the
+                // controller object differs.
+                Some(c) => {
+                    let mut controller = (c.build)(&entry.scenario);
+                    run_scenario_with(&entry.scenario, &dir, stop, &mut hooks, controller.as_mut())?
+                }
+                None => run_scenario(&entry.scenario, &dir, stop, &mut hooks)?,
+            };
             done();
             Ok((entry, m.json))
         })
