@@ -47,6 +47,41 @@ pub fn parse_shard(text: &str) -> Result<Shard> {
     Ok((k, n))
 }
 
+/// Most runs one sweep (or comparison) may plan: each run writes its own
+/// folder and keeps its metrics in memory until the table is written.
+pub const MAX_RUNS: usize = 10_000;
+
+/// Checks that `ranges` (or `monte_carlo` draws) make at least one and at
+/// most [`MAX_RUNS`] runs.
+///
+/// # Errors
+/// A Monte Carlo count of 0 or above the limit, or a grid above it, named.
+pub fn check_size(ranges: &[Range], monte_carlo: Option<usize>) -> Result<usize> {
+    let runs = match monte_carlo {
+        Some(0) => bail!("--monte-carlo 0: must be at least 1"),
+        Some(n) => n,
+        None => ranges
+            .iter()
+            .try_fold(1usize, |n, r| n.checked_mul(r.count))
+            .unwrap_or(usize::MAX),
+    };
+    if runs > MAX_RUNS {
+        let what = match monte_carlo {
+            Some(n) => format!("--monte-carlo {n}"),
+            None => format!(
+                "the grid {}",
+                ranges
+                    .iter()
+                    .map(|r| format!("{}:{}", r.name, r.count))
+                    .collect::<Vec<_>>()
+                    .join(" × ")
+            ),
+        };
+        bail!("{what}: {runs} runs, more than the {MAX_RUNS} a sweep may plan");
+    }
+    Ok(runs)
+}
+
 /// Every run's values, in a fixed order: the grid (last figure fastest) or
 /// `monte_carlo` uniform draws seeded by `seed`.
 pub fn points(ranges: &[Range], monte_carlo: Option<usize>, seed: u64) -> Vec<Vec<f64>> {
@@ -100,6 +135,7 @@ pub fn plan(
     seed: u64,
     shard: Option<Shard>,
 ) -> Result<Vec<SweepRun>> {
+    check_size(ranges, monte_carlo)?;
     points(ranges, monte_carlo, seed)
         .into_iter()
         .enumerate()

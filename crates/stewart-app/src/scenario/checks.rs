@@ -33,6 +33,28 @@ pub(crate) fn positive(path: &Path, field: &str, v: f64) -> Result<f64> {
     }
 }
 
+/// A name that becomes a folder under the output directory: letters,
+/// digits, `-`, `_` and `.`, not starting with `.`, at most 100 characters,
+/// so no output path built from it leaves the output folder.
+pub(crate) fn file_name(path: &Path, field: &str, name: &str) -> Result<()> {
+    let ok = !name.is_empty()
+        && name.len() <= 100
+        && !name.starts_with('.')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+    if ok {
+        Ok(())
+    } else {
+        Err(bad(
+            path,
+            field,
+            format!("{name:?}"),
+            "must be 1…100 letters, digits, '-', '_' or '.', not starting with '.'",
+        ))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -37,6 +37,13 @@ pub use plant::{ActuatorKind, MechanicsKind};
 pub use trajectory::{MAX_ACCELERATION, MAX_ANGULAR_ACCELERATION};
 pub use vary::SweepSpec;
 
+/// Longest run a scenario may ask for [s]: the pre-run trajectory check
+/// samples it at 100 Hz and the time series holds a row per 10 periods.
+pub const MAX_DURATION: f64 = 3600.0;
+
+/// Largest scenario file read [bytes].
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
 /// A checked scenario in SI units.
 #[derive(Debug, Clone)]
 pub struct Scenario {
@@ -116,7 +123,17 @@ impl Scenario {
     /// TOML syntax, unknown or missing keys, values out of range, a trajectory
     /// leaving the workspace or Table 1's acceleration envelope.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        use std::io::Read;
+        let mut text = String::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_string(&mut text))
+            .map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        if text.len() as u64 > MAX_FILE_BYTES {
+            return Err(anyhow!(
+                "{}: larger than {MAX_FILE_BYTES} bytes: not a scenario file",
+                path.display()
+            ));
+        }
         Self::parse(path, &text)
     }
 
@@ -131,6 +148,15 @@ impl Scenario {
         let p = path;
         let s = &raw.scenario;
         let duration = checks::positive(p, "scenario.duration_s", s.duration_s)?;
+        if duration > MAX_DURATION {
+            return Err(checks::bad(
+                p,
+                "scenario.duration_s",
+                duration,
+                "must be at most 3600 s",
+            ));
+        }
+        checks::file_name(p, "scenario.name", &s.name)?;
         let (mechanics, actuator, period) = plant::parse(p, &raw.plant)?;
         let model = ModelSource {
             path: raw

@@ -63,12 +63,12 @@ pub(super) fn parse(p: &Path, plant: &PlantSection) -> Result<(MechanicsKind, Ac
         }
     };
     let period = positive(p, "plant.period_ms", plant.period_ms)? * 1e-3;
-    if period > 0.01 {
+    if !(1e-4..=0.01).contains(&period) {
         return Err(bad(
             p,
             "plant.period_ms",
             plant.period_ms,
-            "must be at most 10 ms",
+            "must be within 0.1…10 ms",
         ));
     }
     Ok((mechanics, actuator, period))

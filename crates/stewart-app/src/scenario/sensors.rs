@@ -34,6 +34,14 @@ pub(super) fn parse(p: &Path, sensors: Option<&SensorSection>) -> Result<SensorC
         ));
     }
     let delay = sensors.and_then(|s| s.delay_samples).unwrap_or(0);
+    if delay > 1000 {
+        return Err(bad(
+            p,
+            "sensors.delay_samples",
+            delay,
+            "must be at most 1000 (a second at 1 kHz)",
+        ));
+    }
     Ok(SensorChoice {
         noise,
         delay,

@@ -118,6 +118,31 @@ fn every_rule_names_file_field_and_value() {
             "needs plant.actuator = \"hydraulic\"",
         ),
         (
+            "long",
+            SHORT_SINE.replace("duration_s = 3.0", "duration_s = 1e9"),
+            "field `scenario.duration_s` = 1000000000: must be at most 3600 s",
+        ),
+        (
+            "fast",
+            SHORT_SINE.replace("mechanics = \"analytic\"", "mechanics = \"analytic\"\nperiod_ms = 1e-6"),
+            "field `plant.period_ms` = 0.000001: must be within 0.1…10 ms",
+        ),
+        (
+            "late",
+            SHORT_SINE.replace("[criteria]", "[sensors]\ndelay_samples = 1000000000000000000\n[criteria]"),
+            "field `sensors.delay_samples` = 1000000000000000000: must be at most 1000",
+        ),
+        (
+            "escaped",
+            SHORT_SINE.replace("name = \"short\"", "name = \"../../escaped\""),
+            "field `scenario.name` = \"../../escaped\"",
+        ),
+        (
+            "absolute",
+            SHORT_SINE.replace("name = \"short\"", "name = \"/tmp/x\""),
+            "field `scenario.name` = \"/tmp/x\"",
+        ),
+        (
             "nan-offset",
             SHORT_SINE.replace(
                 "[criteria]",
@@ -259,4 +284,42 @@ fn a_rig_file_is_read_and_must_span_the_stroke() {
         "{e}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn sweeps_are_bounded_before_anything_is_planned() {
+    use crate::scenario::vary::parse_range;
+    use crate::sweep::{MAX_RUNS, check_size};
+    let grid = |spec: &[&str]| {
+        spec.iter()
+            .map(|v| parse_range(v).unwrap())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        check_size(&grid(&["payload_kg=0..500:6", "f=0.25..1.5:6"]), None).unwrap(),
+        36
+    );
+    let e = check_size(
+        &grid(&["payload_kg=0..500:100000", "f=0.25..1.5:100000"]),
+        None,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("payload_kg:100000 × f:100000") && e.contains("more than the 10000"),
+        "{e}"
+    );
+    let huge = grid(&["payload_kg=0..500:18446744073709551615"]);
+    assert!(check_size(&huge, None).is_err());
+    assert!(
+        check_size(&[], Some(0))
+            .unwrap_err()
+            .to_string()
+            .contains("--monte-carlo 0")
+    );
+    assert!(check_size(&[], Some(MAX_RUNS + 1)).is_err());
+    assert_eq!(check_size(&[], Some(MAX_RUNS)).unwrap(), MAX_RUNS);
+    // The scenario file itself is read with a cap.
+    let e = format!("{:#}", Scenario::load(Path::new("/dev/zero")).unwrap_err());
+    assert!(e.contains("/dev/zero") && e.contains("larger than"), "{e}");
 }
