@@ -58,36 +58,41 @@ fn a_built_in_controller_by_name_or_as_an_object_gives_the_same_metrics() {
 
 #[test]
 fn the_example_controller_runs_and_is_compared_on_paper_and_hydraulic_legs() {
-    // `cargo test --workspace` builds the examples before the tests; built
-    // here too when this test runs alone. The binary sits beside the test's.
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let built = std::process::Command::new(cargo)
-        .current_dir(root())
-        .args([
-            "build",
-            "-q",
-            "-p",
-            "stewart-app",
-            "--example",
-            "sliding_mode",
-        ])
-        .status()
-        .unwrap();
-    assert!(built.success());
+    // `cargo test --workspace` builds the examples before the tests; the
+    // binary sits beside the test's. Run alone, this test builds it.
     let deps = std::env::current_exe().unwrap();
     let examples = deps.parent().unwrap().parent().unwrap().join("examples");
-    // The uplifted copy, or else the newest hashed build of it.
-    let example = Some(examples.join("sliding_mode"))
-        .filter(|p| p.exists())
+    let find = || {
+        // The uplifted copy, or else the newest hashed build of it.
+        Some(examples.join("sliding_mode"))
+            .filter(|p| p.exists())
+            .or_else(|| {
+                std::fs::read_dir(&examples)
+                    .ok()?
+                    .filter_map(|e| e.ok().map(|e| e.path()))
+                    .filter(|p| {
+                        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+                        name.starts_with("sliding_mode-") && p.extension().is_none()
+                    })
+                    .max_by_key(|p| p.metadata().and_then(|m| m.modified()).ok())
+            })
+    };
+    let example = find()
         .or_else(|| {
-            std::fs::read_dir(&examples)
-                .ok()?
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| {
-                    let name = p.file_name().unwrap().to_string_lossy().into_owned();
-                    name.starts_with("sliding_mode-") && p.extension().is_none()
-                })
-                .max_by_key(|p| p.metadata().and_then(|m| m.modified()).ok())
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let built = std::process::Command::new(cargo)
+                .current_dir(root())
+                .args([
+                    "build",
+                    "-q",
+                    "-p",
+                    "stewart-app",
+                    "--example",
+                    "sliding_mode",
+                ])
+                .status()
+                .ok()?;
+            built.success().then(find).flatten()
         })
         .expect("the example is built");
     let out = temp("example");
