@@ -139,6 +139,14 @@ impl AnalogChannel {
     }
 }
 
+/// The highest voltage every one of `channels` can put out [V].
+pub fn common_top(channels: &[AnalogChannel]) -> f64 {
+    channels
+        .iter()
+        .map(|c| c.volts_max)
+        .fold(f64::INFINITY, f64::min)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

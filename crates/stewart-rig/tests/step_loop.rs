@@ -37,20 +37,28 @@ fn still(t: f64) -> Reference {
     }
 }
 
+/// Runs `controller` for `duration` [s] on `rig` towards the still reference.
+fn run_on(
+    rig: &mut Supervisor<DummyRig>,
+    controller: &mut impl Controller,
+    duration: f64,
+) -> Result<RunReport, RigError> {
+    run(
+        rig,
+        controller,
+        &still,
+        &LoopConfig::new(duration),
+        &AtomicBool::new(false),
+        &mut NoObserver,
+    )
+}
+
 /// Runs 0.1 s (100 periods) on the dummy as `script` sets it up.
 fn fly(script: impl FnOnce(&mut DummyRig)) -> (RunReport, Supervisor<DummyRig>) {
     let mut dummy = DummyRig::example();
     script(&mut dummy);
     let mut rig = Supervisor::new(dummy, SafetyConfig::default());
-    let report = run(
-        &mut rig,
-        &mut Constant,
-        &still,
-        &LoopConfig::new(0.1),
-        &AtomicBool::new(false),
-        &mut NoObserver,
-    )
-    .unwrap();
+    let report = run_on(&mut rig, &mut Constant, 0.1).unwrap();
     (report, rig)
 }
 
@@ -201,15 +209,7 @@ impl Controller for NeedsDeflection {
 #[test]
 fn a_controller_needing_what_the_rig_lacks_is_refused_before_any_call() {
     let mut rig = Supervisor::new(DummyRig::example(), SafetyConfig::default());
-    let e = run(
-        &mut rig,
-        &mut NeedsDeflection,
-        &still,
-        &LoopConfig::new(0.1),
-        &AtomicBool::new(false),
-        &mut NoObserver,
-    )
-    .unwrap_err();
+    let e = run_on(&mut rig, &mut NeedsDeflection, 0.1).unwrap_err();
     assert!(
         matches!(
             e,
@@ -229,15 +229,7 @@ fn a_controller_needing_what_the_rig_lacks_is_refused_before_any_call() {
     let mut info = example.info();
     info.provides.deflection = true;
     let mut rig = Supervisor::new(DummyRig::new(info, example.sample), SafetyConfig::default());
-    let report = run(
-        &mut rig,
-        &mut NeedsDeflection,
-        &still,
-        &LoopConfig::new(0.1),
-        &AtomicBool::new(false),
-        &mut NoObserver,
-    )
-    .unwrap();
+    let report = run_on(&mut rig, &mut NeedsDeflection, 0.1).unwrap();
     assert_eq!(report.outcome, RunOutcome::Completed);
 }
 
@@ -261,15 +253,7 @@ impl Controller for Remembers {
 fn the_controller_learns_the_command_the_supervisor_let_through() {
     let mut rig = Supervisor::new(DummyRig::example(), SafetyConfig::default());
     let mut controller = Remembers::default();
-    run(
-        &mut rig,
-        &mut controller,
-        &still,
-        &LoopConfig::new(0.01),
-        &AtomicBool::new(false),
-        &mut NoObserver,
-    )
-    .unwrap();
+    run_on(&mut rig, &mut controller, 0.01).unwrap();
     // The slew limit's ramp, 2 V a period, then full scale.
     assert_eq!(&controller.0[..6], &[2.0, 4.0, 6.0, 8.0, 10.0, 10.0]);
     assert_eq!(controller.0.len(), 10);

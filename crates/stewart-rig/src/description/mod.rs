@@ -12,6 +12,7 @@ mod tests;
 pub use cards::{Card, CardKind, Direction};
 
 use std::path::Path;
+use std::sync::OnceLock;
 
 use crate::channels::AnalogChannel;
 
@@ -150,22 +151,32 @@ impl RigDescription {
     /// The reference rig (`models/reference-rig.toml`, built in): the
     /// hydraulic legs' cards, with pressure transducers.
     pub fn reference() -> Self {
-        Self::parse(
-            include_str!("../../../../models/reference-rig.toml"),
-            "models/reference-rig.toml",
-        )
-        .expect("the shipped rig file is valid")
+        static PARSED: OnceLock<RigDescription> = OnceLock::new();
+        PARSED
+            .get_or_init(|| {
+                Self::parse(
+                    include_str!("../../../../models/reference-rig.toml"),
+                    "models/reference-rig.toml",
+                )
+                .expect("the shipped rig file is valid")
+            })
+            .clone()
     }
 
     /// The reference rig as the paper's model has it
     /// (`models/paper-model-rig.toml`, built in): force amplifiers and
     /// deflection transducers in place of valves and pressures.
     pub fn paper_model() -> Self {
-        Self::parse(
-            include_str!("../../../../models/paper-model-rig.toml"),
-            "models/paper-model-rig.toml",
-        )
-        .expect("the shipped rig file is valid")
+        static PARSED: OnceLock<RigDescription> = OnceLock::new();
+        PARSED
+            .get_or_init(|| {
+                Self::parse(
+                    include_str!("../../../../models/paper-model-rig.toml"),
+                    "models/paper-model-rig.toml",
+                )
+                .expect("the shipped rig file is valid")
+            })
+            .clone()
     }
 
     /// Parses the text of a rig file called `file` (for messages).
@@ -178,10 +189,7 @@ impl RigDescription {
 
     /// The largest valve command the D/A puts out [V].
     pub fn max_valve_volts(&self) -> f64 {
-        self.valve
-            .iter()
-            .map(|c| c.volts_max)
-            .fold(f64::INFINITY, f64::min)
+        crate::channels::common_top(&self.valve)
     }
 
     /// Checks that every length channel spans its leg's stroke

@@ -171,11 +171,7 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
             period: self.plant.period(),
             length_min: self.length_min,
             length_max: self.length_max,
-            max_volts: self
-                .valve
-                .iter()
-                .map(|c| c.volts_max)
-                .fold(f64::INFINITY, f64::min),
+            max_volts: stewart_rig::channels::common_top(&self.valve),
             provides: self.plant.provides(),
         }
     }
