@@ -132,8 +132,12 @@ fn describe(violations: &[(Limit, f64)]) -> String {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PayloadError {
-    /// Not a finite mass ≥ 0.
-    #[error("{mass_kg} kg is not a mass (finite, ≥ 0)")]
+    /// Not a finite mass within 0…[`MAX_BODY_MASS`](crate::urdf::MAX_BODY_MASS).
+    #[error(
+        "{} kg is not a payload mass (finite, 0…{} kg)",
+        crate::urdf::validate::number(*mass_kg),
+        crate::urdf::MAX_BODY_MASS
+    )]
     NotAMass {
         /// The mass asked for [kg].
         mass_kg: f64,

@@ -105,7 +105,7 @@ impl Geometry {
     /// [`PayloadError`] for a mass that is not finite and ≥ 0, or a mass
     /// above zero on a model without a payload body.
     pub fn payload_scaled_to(&self, mass: f64) -> Result<MassProperties, PayloadError> {
-        if !(mass.is_finite() && mass >= 0.0) {
+        if !(mass.is_finite() && (0.0..=crate::urdf::MAX_BODY_MASS).contains(&mass)) {
             return Err(PayloadError::NotAMass { mass_kg: mass });
         }
         let base = self.payload;

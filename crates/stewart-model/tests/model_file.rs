@@ -93,8 +93,13 @@ fn missing_closure_anchor_names_the_link() {
         "<link name=\"leg3_platform_anchr\">",
     )
     .unwrap_err();
+    // The joint that names it is refused first: it joins a link the file
+    // does not define.
     assert!(e.to_string().contains("leg3_platform_anchor"), "{e}");
-    assert!(matches!(e, ModelError::MissingLink { .. }), "{e:?}");
+    assert!(
+        matches!(&e, ModelError::BadJoint { joint, .. } if joint == "leg3_platform_joint"),
+        "{e:?}"
+    );
 }
 
 /// The URDF with joint `joint`'s origin moved by `dx` [m] along x.

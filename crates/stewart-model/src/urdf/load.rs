@@ -14,16 +14,28 @@ use crate::pose::Pose;
 /// configuration [m].
 pub const CLOSURE_TOLERANCE: f64 = 1e-6;
 
+/// Largest URDF file read [bytes]: 4 MiB, two hundred times the reference
+/// rig's (meshes are referenced, not inlined, so a rig's file stays small).
+pub const MAX_URDF_BYTES: u64 = 4 << 20;
+
 /// Loads the rig geometry from the URDF file at `path`.
 ///
 /// # Errors
 /// [`ModelError`] naming the file and the offending link or joint when the file
 /// is unreadable, is not URDF, or breaks the convention of [`crate::urdf`].
 pub fn load(path: &Path) -> Result<Geometry, ModelError> {
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Urdf {
+    use std::io::Read;
+    let error = |message: String| ModelError::Urdf {
         path: path.to_owned(),
-        message: e.to_string(),
-    })?;
+        message,
+    };
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_URDF_BYTES + 1).read_to_string(&mut text))
+        .map_err(|e| error(e.to_string()))?;
+    if text.len() as u64 > MAX_URDF_BYTES {
+        return Err(error(format!("larger than {MAX_URDF_BYTES} bytes")));
+    }
     load_str(&text, path)
 }
 
@@ -32,10 +44,12 @@ pub fn load(path: &Path) -> Result<Geometry, ModelError> {
 /// # Errors
 /// As [`load`].
 pub fn load_str(text: &str, path: &Path) -> Result<Geometry, ModelError> {
+    super::validate::check_root(text, path)?;
     let robot = urdf_rs::read_from_string(text).map_err(|e| ModelError::Urdf {
         path: path.to_owned(),
         message: e.to_string(),
     })?;
+    super::validate::check_robot(&robot, path)?;
     Tree::new(&robot, path)?.geometry()
 }
 

@@ -20,11 +20,18 @@
 //! in the zero configuration, which is the neutral pose. The cross, tip and
 //! anchor links are massless.
 //!
+//! Before the convention, the file must be one tree of uniquely named links
+//! and joints under a `<robot>` root, with six legs, finite origins, non-zero
+//! axes, and masses and inertias that are physical (at most
+//! [`MAX_BODY_MASS`], moments satisfying the triangle inequality).
+//!
 //! Ignored: visuals and collisions (kept for viewers), joint dynamics, effort and
 //! velocity limits, transmissions.
 
 mod load;
+pub(crate) mod validate;
 mod write;
 
-pub use load::{CLOSURE_TOLERANCE, load, load_str};
+pub use load::{CLOSURE_TOLERANCE, MAX_URDF_BYTES, load, load_str};
+pub use validate::{MAX_BODY_MASS, MAX_RADIUS_OF_GYRATION};
 pub use write::to_urdf;
