@@ -36,6 +36,22 @@ pub struct Args {
     pub json: bool,
 }
 
+/// Largest velocity component [mm/s or deg/s]: 100 m/s, 100 000 °/s, far
+/// beyond any rig yet small enough that the forces stay finite.
+const MAX_VELOCITY: f64 = 1e5;
+/// Largest acceleration component [mm/s² or deg/s²]: about 1000 g.
+const MAX_ACCELERATION: f64 = 1e7;
+
+/// The six values of `option`, each at most `max` in magnitude.
+fn bounded(option: &str, text: &str, max: f64) -> Result<[f64; 6]> {
+    let values = parse_list::<6>(option, text)?;
+    if let Some(i) = values.iter().position(|v| v.abs() > max) {
+        let raw = text.split(',').nth(i).unwrap_or_default().trim();
+        anyhow::bail!("{option}: value {} `{raw}` exceeds ±{max:e}", i + 1);
+    }
+    Ok(values)
+}
+
 /// Runs the command.
 pub fn run(args: &Args) -> Result<ExitCode> {
     let geometry = args.model.load()?;
@@ -44,11 +60,13 @@ pub fn run(args: &Args) -> Result<ExitCode> {
         &parse_list::<6>("--pose", &args.pose)?,
     );
     check_reachable(&geometry, &pose).with_context(|| format!("--pose {}", args.pose))?;
-    let twist = Twist::from_vector(&si_from_mm_deg(&parse_list::<6>(
-        "--velocity",
-        &args.velocity,
-    )?));
-    let twist_rate = si_from_mm_deg(&parse_list::<6>("--acceleration", &args.acceleration)?);
+    let velocity = bounded("--velocity", &args.velocity, MAX_VELOCITY)?;
+    let twist = Twist::from_vector(&si_from_mm_deg(&velocity));
+    let twist_rate = si_from_mm_deg(&bounded(
+        "--acceleration",
+        &args.acceleration,
+        MAX_ACCELERATION,
+    )?);
     let mut model = RigidBodyModel::new(geometry);
     if let Some(mass) = args.payload_kg {
         let payload = model

@@ -34,14 +34,14 @@ pub struct Args {
     #[arg(long, value_name = "NAME")]
     pub controller: Option<String>,
     /// Draw this many seeded uniform samples in the ranges instead of the grid.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub monte_carlo: Option<usize>,
     /// Seed of the Monte Carlo draw; each run's own seed is the scenario's
     /// plus its index.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Run only slice K of N (1-based): runs whose index is K−1 modulo N.
-    #[arg(long, value_name = "K/N")]
+    #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
     pub shard: Option<String>,
     /// Output folder. Default `out/<scenario name>-sweep`.
     #[arg(long)]

@@ -2,6 +2,7 @@
 //! test binary: flags, JSON output, exit codes, the files a run writes.
 
 mod compare;
+mod corpus;
 mod dynamics;
 mod kinematics;
 mod recording;

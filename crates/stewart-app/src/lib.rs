@@ -20,6 +20,7 @@
 #![warn(missing_docs)]
 
 pub mod compare;
+pub mod files;
 pub mod model;
 pub mod perf;
 pub mod recording;

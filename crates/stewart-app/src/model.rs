@@ -26,8 +26,9 @@ impl ModelSource {
     /// When the file cannot be read.
     pub fn urdf_text(&self) -> Result<String> {
         Ok(match &self.path {
-            Some(path) => std::fs::read_to_string(path)
-                .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?,
+            Some(path) => {
+                crate::files::read_capped(path, crate::files::MAX_MODEL_BYTES, "URDF file")?
+            }
             None => REFERENCE_RIG.to_owned(),
         })
     }

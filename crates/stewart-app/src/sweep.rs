@@ -290,8 +290,7 @@ pub fn merge(files: &[PathBuf], out: &Path) -> Result<(PathBuf, usize)> {
     let mut header: Option<String> = None;
     let mut rows: Vec<(usize, String)> = Vec::new();
     for file in files {
-        let text =
-            std::fs::read_to_string(file).with_context(|| format!("reading {}", file.display()))?;
+        let text = crate::files::read_capped(file, crate::files::MAX_MERGE_BYTES, "sweep.csv")?;
         let mut lines = text.lines();
         let h = lines
             .next()
@@ -307,12 +306,18 @@ pub fn merge(files: &[PathBuf], out: &Path) -> Result<(PathBuf, usize)> {
             );
         }
         header = Some(h);
-        for line in lines.filter(|l| !l.is_empty()) {
-            let index: usize = line
-                .split(',')
-                .next()
-                .and_then(|v| v.parse().ok())
-                .ok_or_else(|| anyhow!("{}: bad row `{line}`", file.display()))?;
+        let columns = header.as_deref().map_or(0, |h| h.split(',').count());
+        for (n, line) in lines.enumerate().filter(|(_, l)| !l.is_empty()) {
+            let f = file.display();
+            let row = n + 2;
+            let values = line.split(',').count();
+            if values != columns {
+                bail!("{f}:{row}: {values} values, the header has {columns}");
+            }
+            let first = line.split(',').next().unwrap_or_default();
+            let index: usize = first
+                .parse()
+                .map_err(|_| anyhow!("{f}:{row}: run index {first:?} is not a number"))?;
             rows.push((index, line.to_string()));
         }
     }

@@ -12,7 +12,24 @@ pub(crate) fn bad(
     value: impl std::fmt::Display,
     why: &str,
 ) -> anyhow::Error {
-    anyhow!("{}: field `{field}` = {value}: {why}", path.display())
+    // A number too long to read (1e300 prints with 300 digits) in
+    // scientific notation.
+    let mut shown = value.to_string();
+    if let Ok(x) = shown.parse::<f64>()
+        && shown.len() > 20
+    {
+        shown = format!("{x:e}");
+    }
+    anyhow!("{}: field `{field}` = {shown}: {why}", path.display())
+}
+
+/// `v` when it is finite.
+pub(crate) fn finite(path: &Path, field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(bad(path, field, v, "must be a finite number"))
+    }
 }
 
 /// `v` when it is finite and ≥ 0.

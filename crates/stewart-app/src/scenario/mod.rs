@@ -42,7 +42,7 @@ pub use vary::SweepSpec;
 pub const MAX_DURATION: f64 = 3600.0;
 
 /// Largest scenario file read [bytes].
-pub const MAX_FILE_BYTES: u64 = 1 << 20;
+pub const MAX_FILE_BYTES: u64 = crate::files::MAX_SCENARIO_BYTES;
 
 /// A checked scenario in SI units.
 #[derive(Debug, Clone)]
@@ -123,17 +123,7 @@ impl Scenario {
     /// TOML syntax, unknown or missing keys, values out of range, a trajectory
     /// leaving the workspace or Table 1's acceleration envelope.
     pub fn load(path: &Path) -> Result<Self> {
-        use std::io::Read;
-        let mut text = String::new();
-        std::fs::File::open(path)
-            .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_string(&mut text))
-            .map_err(|e| anyhow!("{}: {e}", path.display()))?;
-        if text.len() as u64 > MAX_FILE_BYTES {
-            return Err(anyhow!(
-                "{}: larger than {MAX_FILE_BYTES} bytes: not a scenario file",
-                path.display()
-            ));
-        }
+        let text = crate::files::read_capped(path, MAX_FILE_BYTES, "scenario file")?;
         Self::parse(path, &text)
     }
 
@@ -177,7 +167,7 @@ impl Scenario {
         let mut geometry = model_geometry.clone();
         payload::apply(p, &mut geometry, raw.payload.as_ref())?;
         let rated_geometry = payload::rated(p, &model_geometry, raw.controller.rated_payload_kg)?;
-        let trajectory = trajectory::parse(p, &raw.trajectory, duration)?;
+        let trajectory = trajectory::parse(p, &raw.trajectory, &geometry, duration)?;
         let control = controller::parse(p, &raw.controller, &actuator)?;
         let sensors = sensors::parse(p, raw.sensors.as_ref())?;
         let hydraulic = actuator.is_hydraulic();

@@ -6,6 +6,8 @@ use std::path::Path;
 
 use anyhow::{Result, anyhow, bail};
 use stewart_control::pose_table::PoseTable;
+use stewart_model::geometry::Geometry;
+use stewart_model::workspace::check_reachable;
 
 /// The columns, in order.
 pub const HEADER: [&str; 7] = [
@@ -18,14 +20,15 @@ pub const HEADER: [&str; 7] = [
     "yaw_deg",
 ];
 
-/// Reads and checks the pose file at `path`.
+/// Reads and checks the pose file at `path`; with `geometry`, every row's
+/// pose must lie in its workspace.
 ///
 /// # Errors
 /// A message with the file, the line and the value: unreadable, a wrong
 /// header, a short row, a value that is not a number, a first time other
-/// than 0, an uneven step.
-pub fn load(path: &Path) -> Result<PoseTable> {
-    let text = std::fs::read_to_string(path).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+/// than 0, an uneven step, a pose out of reach.
+pub fn load(path: &Path, geometry: Option<&Geometry>) -> Result<PoseTable> {
+    let text = crate::files::read_capped(path, crate::files::MAX_POSE_BYTES, "pose file")?;
     let f = path.display();
     let mut lines = text
         .lines()
@@ -57,6 +60,16 @@ pub fn load(path: &Path) -> Result<PoseTable> {
         }
         let offset =
             crate::units::si_from_mm_deg(&[row[1], row[2], row[3], row[4], row[5], row[6]]);
+        if let Some(g) = geometry {
+            let pose = g.neutral_pose.offset_by(&offset);
+            check_reachable(g, &pose).map_err(|e| {
+                anyhow!(
+                    "{f}:{}: the pose at time_s = {} is out of reach: {e}",
+                    n + 1,
+                    row[0]
+                )
+            })?;
+        }
         samples.push((row[0], offset.into()));
     }
     if let Some((t0, _)) = samples.first()
@@ -77,7 +90,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join(format!("{name}.csv"));
         std::fs::write(&path, csv).unwrap();
-        load(&path)
+        load(&path, None)
     }
 
     #[test]
@@ -121,5 +134,21 @@ mod tests {
             let e = format!("{:#}", load_text(name, &csv).unwrap_err());
             assert!(e.contains(expected), "{name}: {e}");
         }
+    }
+
+    #[test]
+    fn a_pose_out_of_reach_names_file_and_line() {
+        let csv = "time_s,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n\
+                   0.00,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.02,0,0,900,0,0,0\n";
+        let dir = std::env::temp_dir().join(format!("stewart-reach-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("far.csv");
+        std::fs::write(&path, csv).unwrap();
+        let g = crate::model::ModelSource::default().load().unwrap();
+        let e = format!("{:#}", load(&path, Some(&g)).unwrap_err());
+        assert!(
+            e.contains("far.csv:4: the pose at time_s = 0.02 is out of reach"),
+            "{e}"
+        );
     }
 }

@@ -11,7 +11,7 @@ use stewart_control::trajectory::Trajectory;
 use stewart_model::geometry::Geometry;
 use stewart_model::workspace::check_reachable;
 
-use super::checks::{bad, positive};
+use super::checks::{bad, finite, positive};
 use super::file::TrajectorySection;
 use super::poses;
 
@@ -21,17 +21,30 @@ pub const MAX_ACCELERATION: f64 = 9.80665;
 pub const MAX_ANGULAR_ACCELERATION: f64 = 60.0 * std::f64::consts::PI / 180.0;
 
 /// `[trajectory]` checked for a run of `duration` [s].
-pub(super) fn parse(p: &Path, t: &TrajectorySection, duration: f64) -> Result<Trajectory> {
+pub(super) fn parse(
+    p: &Path,
+    t: &TrajectorySection,
+    geometry: &Geometry,
+    duration: f64,
+) -> Result<Trajectory> {
     let blend = t.blend_s.unwrap_or(5.0);
     if !(blend.is_finite() && blend >= 0.0) {
         return Err(bad(p, "trajectory.blend_s", blend, "must be ≥ 0"));
     }
     match t.kind.as_str() {
         "table2-circle" => Ok(Trajectory::Table2Circle {
-            radius: t.radius_mm.unwrap_or(100.0) * 1e-3,
-            frequency: t.frequency_rad_s.unwrap_or(0.5),
-            heave: t.heave_mm.unwrap_or(100.0) * 1e-3,
-            heave_base: t.heave_base_mm.unwrap_or(-50.0) * 1e-3,
+            radius: finite(p, "trajectory.radius_mm", t.radius_mm.unwrap_or(100.0))? * 1e-3,
+            frequency: positive(
+                p,
+                "trajectory.frequency_rad_s",
+                t.frequency_rad_s.unwrap_or(0.5),
+            )?,
+            heave: finite(p, "trajectory.heave_mm", t.heave_mm.unwrap_or(100.0))? * 1e-3,
+            heave_base: finite(
+                p,
+                "trajectory.heave_base_mm",
+                t.heave_base_mm.unwrap_or(-50.0),
+            )? * 1e-3,
             duration,
             blend,
         }),
@@ -70,7 +83,7 @@ pub(super) fn parse(p: &Path, t: &TrajectorySection, duration: f64) -> Result<Tr
                 .as_ref()
                 .ok_or_else(|| bad(p, "trajectory.file", "missing", "kind \"csv\" needs file"))?;
             let file = p.parent().unwrap_or(Path::new(".")).join(name);
-            let table = poses::load(&file)
+            let table = poses::load(&file, Some(geometry))
                 .map_err(|e| bad(p, "trajectory.file", format!("{name:?}"), &format!("{e:#}")))?;
             if table.end() + 1e-9 < duration {
                 return Err(bad(
@@ -113,25 +126,25 @@ fn axis_and_amplitude(p: &Path, t: &TrajectorySection) -> Result<(usize, f64)> {
             )
         })?;
     let amplitude = if axis < 3 {
-        t.amplitude_mm.ok_or_else(|| {
+        let mm = t.amplitude_mm.ok_or_else(|| {
             bad(
                 p,
                 "trajectory.amplitude_mm",
                 "missing",
                 "a translation needs amplitude_mm",
             )
-        })? * 1e-3
+        })?;
+        finite(p, "trajectory.amplitude_mm", mm)? * 1e-3
     } else {
-        t.amplitude_deg
-            .ok_or_else(|| {
-                bad(
-                    p,
-                    "trajectory.amplitude_deg",
-                    "missing",
-                    "a rotation needs amplitude_deg",
-                )
-            })?
-            .to_radians()
+        let deg = t.amplitude_deg.ok_or_else(|| {
+            bad(
+                p,
+                "trajectory.amplitude_deg",
+                "missing",
+                "a rotation needs amplitude_deg",
+            )
+        })?;
+        finite(p, "trajectory.amplitude_deg", deg)?.to_radians()
     };
     Ok((axis, amplitude))
 }
