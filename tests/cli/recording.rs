@@ -243,6 +243,69 @@ fn the_recording_of_an_aborted_run_is_readable_and_holds_the_event() {
     );
 }
 
+/// The sim-time stamps [s] of `entity` in the messages of a recording that
+/// decode, up to the first that does not (a killed run's file ends mid-way).
+fn stamps_until_cut(path: &Path, entity: &str) -> Vec<f64> {
+    let file = std::fs::File::open(path).unwrap();
+    let mut stamps = Vec::new();
+    let Ok(messages) = DecoderApp::decode_eager(std::io::BufReader::new(file)) else {
+        return stamps;
+    };
+    for msg in messages.map_while(Result::ok) {
+        if let LogMsg::ArrowMsg(_, arrow) = msg {
+            let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk");
+            if chunk.entity_path().to_string() == entity {
+                for (name, column) in chunk.timelines() {
+                    if name.as_str() == "sim_time" {
+                        stamps.extend(column.times_raw().iter().map(|ns| *ns as f64 * 1e-9));
+                    }
+                }
+            }
+        }
+    }
+    stamps
+}
+
+/// Issue 20 (output that survives): the recording is flushed every simulated
+/// second, so a run killed outright leaves a file readable up to then.
+#[test]
+fn a_killed_run_keeps_its_recording_up_to_its_last_second() {
+    let dir = temp_dir("rerun_killed");
+    let scenario = dir.join("long.toml");
+    std::fs::write(
+        &scenario,
+        SHORT_SINE.replace("duration_s = 3.0", "duration_s = 120.0"),
+    )
+    .unwrap();
+    let rrd = dir.join("long.rrd");
+    let out = dir.join("out");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_stewart"))
+        .args([
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .args(["--rerun", &format!("save={}", rrd.display())])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Wait (at most a minute) for four simulated seconds of time series,
+    // then a little for the recorder's threads, and kill.
+    let series = out.join("timeseries.csv");
+    let lines = || std::fs::read_to_string(&series).map_or(0, |t| t.lines().count());
+    let started = std::time::Instant::now();
+    while lines() < 401 && started.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let stamps = stamps_until_cut(&rrd, "/legs/length/actual");
+    let last = stamps.iter().copied().fold(0.0, f64::max);
+    assert!(last >= 2.5, "the killed run's recording ends at {last} s");
+}
+
 #[test]
 fn bad_rerun_targets_are_refused_before_running() {
     let dir = temp_dir("rerun_bad");

@@ -55,7 +55,13 @@ pub struct TruthRecorder {
     true_mass: f64,
     true_theta: Theta,
     errors: FirstError,
+    /// Simulated time of the last flush [s].
+    flushed_at: f64,
 }
+
+/// Simulated time between two flushes of the recording [s]: a killed run
+/// leaves a file readable up to its last second.
+pub const FLUSH_INTERVAL: f64 = 1.0;
 
 /// Names of θ's entries, in the order of `InertialParameters`.
 fn theta_names() -> Vec<String> {
@@ -112,6 +118,7 @@ impl TruthRecorder {
             true_mass: geometry.platform.mass + geometry.payload.mass,
             true_theta: InertialParameters::from_geometry(geometry).theta,
             errors,
+            flushed_at: 0.0,
         })
     }
 
@@ -152,6 +159,12 @@ impl TruthObserver for TruthRecorder {
         }
         let result = self.log(truth);
         keep(&self.errors, result);
+        if truth.time >= self.flushed_at + FLUSH_INTERVAL {
+            // Without waiting: the sink's own thread writes it to the file.
+            self.flushed_at = truth.time;
+            let flushed = self.stream.flush_async().map_err(anyhow::Error::from);
+            keep(&self.errors, flushed);
+        }
     }
 }
 
