@@ -140,7 +140,12 @@ fn the_example_controller_runs_and_is_compared_on_paper_and_hydraulic_legs() {
             .collect();
         assert_eq!(listed, controllers, "{name}");
         for r in rows {
-            assert_eq!(r["outcome"], "completed", "{name}: {r}");
+            // On valves the example's law and computed torque (both tuned for
+            // the paper's force actuators) fall 50 mm behind within a second:
+            // the supervisor's following check stops them, and the table says so.
+            let untuned = name == "short-hydraulic-circle" && r["controller"] != "pid";
+            let expected = if untuned { "faulted" } else { "completed" };
+            assert_eq!(r["outcome"], expected, "{name}: {r}");
             assert!(r["worst_rms_leg_error_mm"].as_f64().unwrap().is_finite());
         }
     }

@@ -26,6 +26,8 @@ pub struct DummyRig {
     pub failures: Vec<(Call, usize, Severity)>,
     /// Periods each `wait` misses before it returns, in order (then none).
     pub late: VecDeque<u64>,
+    /// Whether the supply was dumped (only with `info.supply_dump`).
+    pub dumped: bool,
     calls: [usize; 8],
     info: RigInfo,
     state: Lifecycle,
@@ -40,10 +42,18 @@ impl DummyRig {
             deactivations: 0,
             failures: Vec::new(),
             late: VecDeque::new(),
+            dumped: false,
             calls: [0; 8],
             info,
             state: Lifecycle::Unconfigured,
         }
+    }
+
+    /// [`DummyRig::example`] with a supply dump valve.
+    pub fn with_supply_dump() -> Self {
+        let mut dummy = Self::example();
+        dummy.info.supply_dump = true;
+        dummy
     }
 
     /// A 1 ms rig with a 0.5…0.75 m stroke and ±10 V outputs, its legs
@@ -55,6 +65,7 @@ impl DummyRig {
             length_max: [0.75; 6],
             max_volts: 10.0,
             provides: SampleFields::default(),
+            supply_dump: false,
         };
         let sample = SensorSample {
             time: 0.0,
@@ -139,6 +150,16 @@ impl Rig for DummyRig {
     }
     fn shutdown(&mut self) -> Result<(), RigError> {
         self.state = self.enter(Call::Shutdown)?;
+        Ok(())
+    }
+    fn dump_supply(&mut self) -> Result<(), RigError> {
+        if !self.info.supply_dump {
+            return Err(RigError::Hardware {
+                message: "this dummy has no supply dump valve".into(),
+                severity: Severity::Stop,
+            });
+        }
+        self.dumped = true;
         Ok(())
     }
 }

@@ -112,6 +112,8 @@ pub struct RigInfo {
     pub max_volts: f64,
     /// The optional sample fields the rig fills.
     pub provides: SampleFields,
+    /// Whether the rig can dump its supply ([`Rig::dump_supply`]).
+    pub supply_dump: bool,
 }
 
 /// A rig: the valve cards of a real platform, or a simulated plant behind the
@@ -172,6 +174,20 @@ pub trait Rig {
     /// # Errors
     /// [`RigError::Lifecycle`] from another state (deactivate first).
     fn shutdown(&mut self) -> Result<(), RigError>;
+
+    /// Opens the supply's dump (or shut-off) valve and stops the pump, for a
+    /// leg that cannot be driven: the legs lose their drive and the platform
+    /// sinks through the valves onto the cylinders' end cushions. Latches
+    /// until the rig is restarted. Only rigs with
+    /// [`RigInfo::supply_dump`] have one.
+    ///
+    /// Every rig implements it, so that no wrapper can forget to pass it on;
+    /// one without a dump valve returns [`RigError::Hardware`].
+    ///
+    /// # Errors
+    /// [`RigError::Hardware`] (severity [`Severity::Stop`]) on a rig without
+    /// one, or when the output cannot be set.
+    fn dump_supply(&mut self) -> Result<(), RigError>;
 }
 
 /// A borrowed rig is a rig: the caller keeps it, to read what it recorded
@@ -206,5 +222,8 @@ impl<R: Rig + ?Sized> Rig for &mut R {
     }
     fn shutdown(&mut self) -> Result<(), RigError> {
         (**self).shutdown()
+    }
+    fn dump_supply(&mut self) -> Result<(), RigError> {
+        (**self).dump_supply()
     }
 }

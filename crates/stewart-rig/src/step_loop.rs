@@ -219,10 +219,11 @@ pub fn run<R: Rig, C: Controller>(
         if stop.load(Ordering::SeqCst) {
             rig.raise(sample.time, None, FaultReason::Interrupted);
         }
+        let r = reference(sample.time);
+        rig.follow(&r.leg[0]);
         if rig.fault().is_some() {
             break;
         }
-        let r = reference(sample.time);
         let update_started = Instant::now();
         let update = catch_unwind(AssertUnwindSafe(|| controller.update(&sample, &r)));
         report.worst_update = report

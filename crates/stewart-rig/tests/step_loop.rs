@@ -169,19 +169,26 @@ fn a_slow_observer_off_the_loop_thread_does_not_hold_the_loop_up() {
         &mut rig,
         &mut Constant,
         &still,
-        &LoopConfig::new(0.1),
+        // A loaded test machine may stall one period for milliseconds; the
+        // deadline is not what this test is about.
+        &LoopConfig {
+            deadline: Some(1.0),
+            ..LoopConfig::new(30.0)
+        },
         &AtomicBool::new(false),
         &mut slow,
     )
     .unwrap();
     let took = started.elapsed().as_secs_f64();
-    // 100 periods and the parking move's 30 000: inline, 10 ms a record
-    // would take over five minutes.
+    // 30 000 periods and the parking move's 3000 (the dummy's legs do not
+    // follow it, which stops it once 60 mm behind): inline, 10 ms a record would take over
+    // five minutes.
     let calls = report.periods + report.parking_periods;
-    assert!(calls > 30_000, "{calls}");
+    assert!(calls > 30_000, "{calls}: {:?}", report.events);
     assert!(took < 2.0, "the loop took {took:.2} s");
     let stats = slow.finish();
-    assert_eq!(stats.sent + stats.dropped, calls);
+    // A record per period and per event.
+    assert_eq!(stats.sent + stats.dropped, calls + report.events.len());
     assert!(stats.sent >= 16 && stats.dropped > 29_000, "{stats:?}");
     assert_eq!(
         applied.load(std::sync::atomic::Ordering::SeqCst),

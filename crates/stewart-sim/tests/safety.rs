@@ -361,6 +361,9 @@ fn run_with_sensor_fault(fault: SensorFault) -> (RunReport, Geometry) {
         fn shutdown(&mut self) -> Result<(), RigError> {
             self.rig.shutdown()
         }
+        fn dump_supply(&mut self) -> Result<(), RigError> {
+            self.rig.dump_supply()
+        }
     }
     let g = rig();
     let pending = Arc::new(AtomicBool::new(false));
@@ -476,6 +479,7 @@ impl Rig for Recording {
             length_max: [0.75; 6],
             max_volts: 10.0,
             provides: Default::default(),
+            supply_dump: false,
         }
     }
     fn state(&self) -> Lifecycle {
@@ -522,6 +526,10 @@ impl Rig for Recording {
     }
     fn shutdown(&mut self) -> Result<(), RigError> {
         self.1 = Lifecycle::Finalized;
+        Ok(())
+    }
+    fn dump_supply(&mut self) -> Result<(), RigError> {
+        self.0.lock().unwrap().push("dump_supply".into());
         Ok(())
     }
 }

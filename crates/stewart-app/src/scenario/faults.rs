@@ -90,7 +90,21 @@ pub(super) fn parse(
         }
         "stuck-valve" => {
             needs_hydraulics()?;
-            PlantFault::Hydraulic(HydraulicFault::StuckValve { leg: leg()? })
+            let opening = match f.opening {
+                Some(x) if !(x.is_finite() && (-1.0..=1.0).contains(&x)) => {
+                    return Err(bad(
+                        path,
+                        &field("opening"),
+                        x,
+                        "must be a spool opening within −1…1",
+                    ));
+                }
+                other => other,
+            };
+            PlantFault::Hydraulic(HydraulicFault::StuckValve {
+                leg: leg()?,
+                opening,
+            })
         }
         "leaking-leg" => {
             needs_hydraulics()?;

@@ -245,6 +245,10 @@ pub struct FaultSection {
     /// New supply pressure setting, gauge [MPa] (supply-drop).
     #[serde(default)]
     pub pressure_mpa: Option<f64>,
+    /// Spool opening the valve jams at, a fraction of full travel −1…1,
+    /// positive extending (stuck-valve); where it is when absent.
+    #[serde(default)]
+    pub opening: Option<f64>,
 }
 
 /// `[criteria]`.

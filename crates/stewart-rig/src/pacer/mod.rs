@@ -95,6 +95,9 @@ impl<R: Rig> Rig for Paced<R> {
     fn write(&mut self, command: &ValveCommand) -> Result<(), RigError> {
         self.inner.write(command)
     }
+    fn dump_supply(&mut self) -> Result<(), RigError> {
+        self.inner.dump_supply()
+    }
     fn wait(&mut self) -> Result<Tick, RigError> {
         let tick = self.inner.wait()?;
         let start = *self.start.get_or_insert_with(clock::now);

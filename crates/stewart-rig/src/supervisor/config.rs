@@ -24,6 +24,24 @@ pub struct SafetyConfig {
     pub range_tolerance: f64,
     /// Consecutive dropped samples tolerated on one channel. Default 10.
     pub max_dropped: usize,
+    /// Largest distance between a leg's commanded and measured length while
+    /// the controller drives [m], checked on each leg once it has come
+    /// within it. Default 0.050: under half a leg's margin to its stroke
+    /// ends at neutral (113 mm); at 20 mm computed torque and the example
+    /// sliding-mode law already trip on the short hydraulic circle.
+    pub following_error: f64,
+    /// Largest distance between a leg and the parking move [m]; past it
+    /// the leg is taken as not driven. Default 0.060: the parking move
+    /// starts where the legs are, braking a leg from the largest leg speed
+    /// at the braking deceleration takes 9 mm, and a leg still carries its
+    /// run's following error.
+    pub park_following_error: f64,
+    /// Samples of the window over which the length reading's change must
+    /// match the rate reading's integral. Default 20.
+    pub consistency_samples: usize,
+    /// Largest mismatch between the two over the window [m]. Default 0.001:
+    /// sixteen counts of a 12-bit length channel, well above the noise.
+    pub consistency_tolerance: f64,
     /// Parking target above each leg's shortest length [m]. Default 0.005.
     pub park_margin: f64,
     /// Parking speed [m/s]. Default 0.02.
@@ -52,6 +70,10 @@ impl Default for SafetyConfig {
             stuck_rate: 0.005,
             range_tolerance: 0.002,
             max_dropped: 10,
+            following_error: 0.050,
+            park_following_error: 0.060,
+            consistency_samples: 20,
+            consistency_tolerance: 0.001,
             park_margin: 0.005,
             park_speed: 0.02,
             park_position_gain: 2000.0,

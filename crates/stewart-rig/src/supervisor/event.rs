@@ -47,6 +47,30 @@ pub enum FaultReason {
         /// Samples lost in a row.
         samples: usize,
     },
+    /// Over the consistency window the length reading moved by `moved`
+    /// while the rate reading integrates to `integrated` [m]: one of the
+    /// two channels is lying (a frozen transducer repeats both).
+    SensorRateMismatch {
+        /// Change of the length reading [m].
+        moved: f64,
+        /// Integral of the rate reading [m].
+        integrated: f64,
+    },
+    /// The leg is farther from where it was commanded than the following
+    /// limit allows [m, commanded − measured].
+    FollowingError {
+        /// The error [m].
+        error: f64,
+    },
+    /// During parking the leg does not follow the parking move [m]: its
+    /// valve no longer drives it (stuck spool, broken coil).
+    LegNotDriven {
+        /// Parking reference − measured length [m].
+        error: f64,
+    },
+    /// The supervisor dumped the supply and centred every valve: the
+    /// platform settles onto the end cushions.
+    SupplyDumped,
     /// A stop was requested (Ctrl-C, SIGTERM).
     Interrupted,
     /// The rig reported an error it can park after.
@@ -71,6 +95,7 @@ impl FaultReason {
                 | FaultReason::SensorJump { .. }
                 | FaultReason::SensorStuck { .. }
                 | FaultReason::SensorDropout { .. }
+                | FaultReason::SensorRateMismatch { .. }
         )
     }
 }
@@ -108,6 +133,24 @@ impl fmt::Display for FaultReason {
                 write!(f, "length reading stuck for {samples} samples")
             }
             FaultReason::SensorDropout { samples } => write!(f, "{samples} samples lost in a row"),
+            FaultReason::SensorRateMismatch { moved, integrated } => write!(
+                f,
+                "length reading moved {:.2} mm while the rate reading integrates to {:.2} mm",
+                moved * 1e3,
+                integrated * 1e3
+            ),
+            FaultReason::FollowingError { error } => {
+                write!(f, "following error {:.2} mm over the limit", error * 1e3)
+            }
+            FaultReason::LegNotDriven { error } => write!(
+                f,
+                "does not follow the parking move ({:.1} mm off): its valve does not drive it",
+                error * 1e3
+            ),
+            FaultReason::SupplyDumped => write!(
+                f,
+                "supply dumped, every valve centred: settling onto the cushions"
+            ),
             FaultReason::Interrupted => write!(f, "stop requested"),
             FaultReason::Rig(m) => write!(f, "rig error: {m}"),
             FaultReason::RigStopped(m) => write!(f, "rig not usable: {m}"),

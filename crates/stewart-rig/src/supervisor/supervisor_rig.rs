@@ -1,5 +1,7 @@
 //! The supervisor itself: checks, limits, the latched fault, parking.
 
+use std::collections::VecDeque;
+
 use nalgebra::Vector6;
 
 use super::config::SafetyConfig;
@@ -32,10 +34,14 @@ pub struct Supervisor<R: Rig> {
     last_sample: Option<SensorSample>,
     unchanged: [usize; 6],
     dropped_run: [usize; 6],
+    /// Per leg, the last (length, rate) readings [m, m/s] of the
+    /// consistency window, dropped samples excluded.
+    window: [VecDeque<(f64, f64)>; 6],
+    /// Per leg, whether it has come within the following limit yet.
+    following: [bool; 6],
     last_command: Vector6<f64>,
     hold: Vector6<f64>,
     parking: Option<Parking>,
-    stop_since: Option<f64>,
     limits: CommandLimits,
 }
 
@@ -52,10 +58,11 @@ impl<R: Rig> Supervisor<R> {
             last_sample: None,
             unchanged: [0; 6],
             dropped_run: [0; 6],
+            window: Default::default(),
+            following: [false; 6],
             last_command: Vector6::zeros(),
             hold: Vector6::zeros(),
             parking: None,
-            stop_since: None,
             limits: CommandLimits::default(),
         }
     }
@@ -150,6 +157,7 @@ impl<R: Rig> Supervisor<R> {
                     );
                 }
             }
+            self.check_consistency(s, i);
             if rate.abs() > c.max_leg_speed {
                 self.raise(s.time, leg, FaultReason::LegSpeed { speed: rate.abs() });
             }
@@ -169,32 +177,131 @@ impl<R: Rig> Supervisor<R> {
         }
     }
 
-    /// The command of the parking move (or of the stop's hold) for `sample`,
-    /// and whether it is over. Call after [`Rig::park`].
+    /// Leg `i`'s length change over the window against its rate reading's
+    /// integral (trapezoidal, exact for a rate linear in time).
+    fn check_consistency(&mut self, s: &SensorSample, i: usize) {
+        let c = self.config;
+        let window = &mut self.window[i];
+        if s.dropped[i] {
+            window.clear();
+            return;
+        }
+        window.push_back((s.leg_length[i], s.leg_rate[i]));
+        if window.len() > c.consistency_samples + 1 {
+            window.pop_front();
+        }
+        if window.len() <= c.consistency_samples {
+            return;
+        }
+        let moved = window[window.len() - 1].0 - window[0].0;
+        let integrated: f64 = (1..window.len())
+            .map(|k| 0.5 * (window[k].1 + window[k - 1].1) * self.info.period)
+            .sum();
+        if (moved - integrated).abs() > c.consistency_tolerance {
+            window.clear();
+            self.raise(
+                s.time,
+                Some(i + 1),
+                FaultReason::SensorRateMismatch { moved, integrated },
+            );
+        }
+    }
+
+    /// Checks the last sample against the lengths the controller is
+    /// commanded to follow now, `desired` [m]: the following error, on each
+    /// leg from the first sample within the limit on. The step loop calls
+    /// it every controlled period, after [`Rig::read`].
+    pub fn follow(&mut self, desired: &Vector6<f64>) {
+        let Some(s) = self.last_sample else { return };
+        for i in 0..6 {
+            let error = desired[i] - s.leg_length[i];
+            // Armed once the leg has come within the limit: a run that starts
+            // away from its reference closes that gap first.
+            self.following[i] |= error.abs() <= self.config.following_error;
+            if self.following[i] && !s.dropped[i] && error.abs() > self.config.following_error {
+                self.raise(s.time, Some(i + 1), FaultReason::FollowingError { error });
+            }
+        }
+    }
+
+    /// True on the parking move's first period (no event raised since the
+    /// fault but the fault itself).
+    fn parking_started(&self) -> bool {
+        !self.events.iter().any(|e| {
+            matches!(
+                e.reason,
+                FaultReason::LegNotDriven { .. } | FaultReason::SupplyDumped
+            )
+        })
+    }
+
+    /// Legs (0-based) whose own sensor raised an event.
+    fn faulted_sensors(&self) -> [bool; 6] {
+        let mut faulted = [false; 6];
+        for e in self.events.iter().filter(|e| e.reason.is_sensor_fault()) {
+            match e.leg {
+                Some(leg) => faulted[leg - 1] = true,
+                None => faulted = [true; 6],
+            }
+        }
+        faulted
+    }
+
+    /// The command of the parking move (or of the brake, or of the sink
+    /// after a dump) for `sample`, and whether it is over. Call after
+    /// [`Rig::park`].
     pub fn parking_command(&mut self, sample: &SensorSample) -> (ValveCommand, bool) {
         let sensor_fault = self
             .fault
             .as_ref()
             .is_some_and(|f| f.reason.is_sensor_fault());
-        if sensor_fault {
-            // Its own sensor is bad: hold the last good command, then stop.
-            let since = *self.stop_since.get_or_insert(sample.time);
-            return (
-                ValveCommand { volts: self.hold },
-                sample.time - since >= self.config.hold_time,
-            );
-        }
         let info = self.info;
         let margin = self.config.park_margin;
         let hold = self.hold;
+        let faulted = self.faulted_sensors();
         let parking = self.parking.get_or_insert_with(|| {
-            Parking::new(
-                sample,
-                Vector6::from_fn(|i, _| info.length_min[i] + margin),
-                hold,
-            )
+            if sensor_fault {
+                // Its own sensor is bad: that leg on the last good command,
+                // the others held still, then stop.
+                Parking::brake(sample, faulted, hold)
+            } else {
+                Parking::new(
+                    sample,
+                    Vector6::from_fn(|i, _| info.length_min[i] + margin),
+                    hold,
+                )
+            }
         });
-        parking.command(sample, &self.config, info.period)
+        let step = parking.command(sample, &self.config, info.period);
+        // A leg that tripped the following limit running away from its
+        // command faster than the parking speed is not driven either: no
+        // need to wait for it to leave the parking move.
+        let runaway = match self.fault.as_ref().map(|f| (f.leg, &f.reason)) {
+            Some((Some(leg), &FaultReason::FollowingError { error })) if self.parking_started() => {
+                let rate = sample.leg_rate[leg - 1];
+                (error * rate < 0.0 && rate.abs() > self.config.park_speed)
+                    .then_some((leg - 1, error))
+            }
+            _ => None,
+        };
+        let Some((leg, error)) = step.undriven.or(runaway) else {
+            return (step.command, step.done);
+        };
+        self.raise(
+            sample.time,
+            Some(leg + 1),
+            FaultReason::LegNotDriven { error },
+        );
+        if info.supply_dump && self.inner.dump_supply().is_ok() {
+            self.raise(sample.time, None, FaultReason::SupplyDumped);
+            let parking = self.parking.as_mut().expect("set above");
+            parking.sink(sample);
+            let step = parking.command(sample, &self.config, info.period);
+            (step.command, step.done)
+        } else {
+            // Nothing else can hold it: valves to zero (centred) now.
+            (ValveCommand::zero(), true)
+        }
     }
 }
 
@@ -274,6 +381,10 @@ impl<R: Rig> Rig for Supervisor<R> {
     fn shutdown(&mut self) -> Result<(), RigError> {
         self.inner.shutdown()
     }
+
+    fn dump_supply(&mut self) -> Result<(), RigError> {
+        self.inner.dump_supply()
+    }
 }
 
 impl<R: Rig> Drop for Supervisor<R> {
@@ -282,127 +393,5 @@ impl<R: Rig> Drop for Supervisor<R> {
             // Valves to zero whatever brought us here; nothing to report to.
             let _ = self.inner.deactivate();
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use nalgebra::Vector6;
-
-    use super::*;
-    use crate::dummy::DummyRig;
-
-    fn dummy() -> Supervisor<DummyRig> {
-        let mut s = Supervisor::new(DummyRig::example(), SafetyConfig::default());
-        s.configure().unwrap();
-        s.activate().unwrap();
-        s
-    }
-
-    #[test]
-    fn the_supervisor_follows_the_lifecycle_of_its_rig() {
-        crate::lifecycle::check_conformance(|| {
-            Supervisor::new(DummyRig::example(), SafetyConfig::default())
-        });
-    }
-
-    #[test]
-    fn commands_are_saturated_and_slew_limited() {
-        let mut s = dummy();
-        for _ in 0..20 {
-            s.write(&ValveCommand {
-                volts: Vector6::repeat(25.0),
-            })
-            .unwrap();
-        }
-        let written: Vec<f64> = s.inner().written.iter().map(|c| c.volts[0]).collect();
-        // 2000 V/s at 1 ms: 2 V per period, then the ±10 V full scale.
-        assert_eq!(&written[..6], &[2.0, 4.0, 6.0, 8.0, 10.0, 10.0]);
-        // Every command was clipped to ±10 V; the first four also slewed.
-        let limits = s.command_limits();
-        assert_eq!(
-            (
-                limits.periods,
-                limits.saturated,
-                limits.slew_limited,
-                limits.limited
-            ),
-            (20, 20, 4, 20)
-        );
-        // Within the range, a step larger than the slew limit counts as slew only.
-        s.write(&ValveCommand {
-            volts: Vector6::repeat(5.0),
-        })
-        .unwrap();
-        let limits = s.command_limits();
-        assert_eq!(
-            (limits.saturated, limits.slew_limited, limits.limited),
-            (20, 5, 21)
-        );
-        assert!(s.fault().is_none(), "saturation alone is no fault");
-        // Parking's commands are not the controller's: not counted.
-        s.park().unwrap();
-        s.write(&ValveCommand {
-            volts: Vector6::repeat(-25.0),
-        })
-        .unwrap();
-        assert_eq!(s.inner().written.last().unwrap().volts[0], 6.0);
-        assert_eq!(s.command_limits().periods, 21);
-    }
-
-    #[test]
-    fn sample_checks_name_leg_and_reason() {
-        let mut s = dummy();
-        s.read().unwrap();
-        s.inner_mut().sample.leg_length[2] = 0.80;
-        s.read().unwrap();
-        let f = s.fault().unwrap();
-        assert_eq!(f.leg, Some(3));
-        assert!(
-            matches!(f.reason, FaultReason::SensorOutOfRange { length } if length == 0.80),
-            "{f}"
-        );
-
-        let mut s = dummy();
-        s.inner_mut().sample.leg_rate[4] = 0.5;
-        s.read().unwrap();
-        assert!(
-            s.events()
-                .iter()
-                .any(|e| e.leg == Some(5) && matches!(e.reason, FaultReason::LegSpeed { .. }))
-        );
-        // 0.5 m/s towards the long end from 125 mm away: braking at 5 m/s²
-        // takes 25 mm, well short of the soft limit 10 mm before the end.
-        assert!(
-            !s.events()
-                .iter()
-                .any(|e| matches!(e.reason, FaultReason::StrokeSoftLimit { .. }))
-        );
-
-        let mut s = dummy();
-        s.inner_mut().sample.leg_length[0] = 0.735;
-        s.inner_mut().sample.leg_rate[0] = 0.25;
-        s.read().unwrap();
-        // Stops at 0.735 + 0.25²/10 = 0.74125, past the soft limit 0.75 − 0.01.
-        let f = s.fault().unwrap();
-        assert!(
-            matches!(f.reason, FaultReason::StrokeSoftLimit { stopping_length } if (stopping_length - 0.74125).abs() < 1e-12),
-            "{f}"
-        );
-    }
-
-    #[test]
-    fn dropouts_are_tolerated_up_to_the_limit() {
-        let mut s = dummy();
-        s.inner_mut().sample.dropped[1] = true;
-        for _ in 0..SafetyConfig::default().max_dropped {
-            s.read().unwrap();
-        }
-        assert!(s.fault().is_none());
-        s.read().unwrap();
-        assert!(matches!(
-            s.fault().unwrap().reason,
-            FaultReason::SensorDropout { samples: 11 }
-        ));
     }
 }

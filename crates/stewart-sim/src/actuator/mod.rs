@@ -45,4 +45,15 @@ pub trait Actuators {
 
     /// Injects a hydraulic fault; false where there are no hydraulics.
     fn inject(&mut self, fault: &HydraulicFault) -> bool;
+
+    /// Whether there is a supply to dump (a hydraulic power unit).
+    fn has_supply_dump(&self) -> bool {
+        false
+    }
+
+    /// Opens the supply's dump valve and stops the pump; false where there
+    /// is no supply to dump.
+    fn dump_supply(&mut self) -> bool {
+        false
+    }
 }

@@ -312,4 +312,7 @@ impl Rig for SimulatedRig {
     fn shutdown(&mut self) -> Result<(), RigError> {
         each!(self, r => r.shutdown())
     }
+    fn dump_supply(&mut self) -> Result<(), RigError> {
+        each!(self, r => r.dump_supply())
+    }
 }

@@ -173,6 +173,7 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
             length_max: self.length_max,
             max_volts: stewart_rig::channels::common_top(&self.valve),
             provides: self.plant.provides(),
+            supply_dump: self.plant.actuators().has_supply_dump(),
         }
     }
 
@@ -284,5 +285,16 @@ impl<M: Mechanics, A: Actuators> Rig for SimRig<M, A> {
     fn shutdown(&mut self) -> Result<(), RigError> {
         self.state = self.next(Call::Shutdown)?;
         Ok(())
+    }
+
+    fn dump_supply(&mut self) -> Result<(), RigError> {
+        if self.plant.actuators_mut().dump_supply() {
+            Ok(())
+        } else {
+            Err(RigError::Hardware {
+                message: "the simulated plant has no hydraulic supply to dump".into(),
+                severity: Severity::Stop,
+            })
+        }
     }
 }

@@ -22,10 +22,12 @@
 //! | `loop` | the step loop's own figures: `overruns` (periods whose read-to-write work outran the period), `missed_ticks` (periods the rig's clock passed unserved), `retries` (samples lost, command held), `worst_period_ms` (longest read-to-write), `parked` (false when the rig stopped without a parking move), `parking_s` (time spent parking), `realtime`, `jitter_us` (`p50`, `p99`, `max` of each period's start against its wall-clock deadline [µs], on a `--realtime` run; else null) |
 //! | `peak_flow_demand_l_min` | largest Σ A·|q̇| over the six legs, A the 63 mm bore |
 //! | `hydraulics` | null on the paper model; else `pump_saturated_s` (time at the pump's full flow), `peak_pump_flow_l_min`, `min_supply_pressure_mpa`, `peak_chamber_pressure_mpa` (gauge) |
+//! | `end_stops` | null without the truth; else over the whole run, parking included: `contacts` (arrivals beyond a leg's stroke), `fastest_m_s`, `hits` (`leg`, `time_s`, `speed_m_s`, `long_end`: arrivals at either end faster than the cushions' landing speed, 50 mm/s) |
 //! | `events` | supervisor events: `time_s`, `leg` (or null), `reason` |
-//! | `criteria` | per criterion (`value` null and `evaluated` false when the run ended before the criterion's window or the step's end: never a pass): `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `command_rms_step_v`, `saturated_fraction`, `slew_limited_fraction`, `no_supervisor_fault` `supervisor_fault_expected` or `min_pump_saturated_s`), `limit`, `value`, `evaluated`, `pass` |
+//! | `criteria` | per criterion (`value` null and `evaluated` false when the run ended before the criterion's window or the step's end: never a pass): `name` (`rms_leg_error_mm`, `max_leg_error_mm`, `rms_translation_error_mm`, `rms_rotation_error_deg`, `settling_time_s`, `command_rms_step_v`, `saturated_fraction`, `slew_limited_fraction`, `no_supervisor_fault` `supervisor_fault_expected`, `min_pump_saturated_s`, or `no_end_stop_hit`, implicit in every simulated run: the number of hits, limit 0), `limit`, `value`, `evaluated`, `pass` |
 //! | `pass` | every criterion passed |
 
+pub mod end_stops;
 mod stats;
 pub mod timeseries;
 pub mod tracking;
@@ -202,6 +204,13 @@ impl Metrics {
             let value = hydraulics.as_ref().map_or(0.0, |h| h.pump_saturated);
             criteria.push(("min_pump_saturated_s", limit, Some(value), value >= limit));
         }
+        // Implicit in every scenario: no leg reaches an end stop faster than
+        // a landing on its cushion (needs the truth; a real rig has none).
+        let end_stops = truth.map(|t| &t.end_stops);
+        if let Some(stops) = end_stops {
+            let hits = stops.hits.len();
+            criteria.push(("no_end_stop_hit", 0.0, Some(hits as f64), hits == 0));
+        }
         let pass = criteria.iter().all(|c| c.3);
         let outcome = match report.outcome {
             RunOutcome::Completed => "completed",
@@ -250,6 +259,11 @@ impl Metrics {
                 })),
             },
             "peak_flow_demand_l_min": truth.map_or(0.0, |t| t.peak_flow_demand * 60_000.0),
+            "end_stops": end_stops.map(|e| json!({
+                "contacts": e.contacts,
+                "fastest_m_s": e.fastest,
+                "hits": e.hits.iter().map(|h| json!({"leg": h.leg, "time_s": h.time, "speed_m_s": h.speed, "long_end": h.long_end})).collect::<Vec<_>>(),
+            })),
             "hydraulics": hydraulics.map(|h| json!({
                 "pump_saturated_s": h.pump_saturated,
                 "peak_pump_flow_l_min": h.peak_pump_flow * 60_000.0,

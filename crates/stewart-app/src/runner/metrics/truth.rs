@@ -1,6 +1,7 @@
 //! Figures only a simulation has: the true legs and pose against the
-//! reference, the flow the legs demand, the hydraulics. An observer of the
-//! simulated rig's truth, over the controlled periods (parking excluded).
+//! reference, the flow the legs demand, the hydraulics, over the controlled
+//! periods (parking excluded); the end-stop contacts over the whole run. An
+//! observer of the simulated rig's truth.
 
 use stewart_control::trajectory::Trajectory;
 use stewart_model::geometry::Geometry;
@@ -9,6 +10,7 @@ use stewart_sim::actuator::hydraulic::oil::ATMOSPHERIC_PRESSURE;
 use stewart_sim::plant::PlantTruth;
 use stewart_sim::rig::TruthObserver;
 
+use super::end_stops::EndStops;
 use super::stats::Stats;
 use crate::scenario::Scenario;
 
@@ -51,6 +53,8 @@ pub struct TruthMetrics {
     hydraulics: Option<HydraulicFigures>,
     pump_saturated_periods: usize,
     periods: usize,
+    /// End-stop contacts over the whole run, parking included.
+    pub end_stops: EndStops,
 }
 
 impl TruthMetrics {
@@ -77,6 +81,7 @@ impl TruthMetrics {
             hydraulics: None,
             pump_saturated_periods: 0,
             periods: 0,
+            end_stops: EndStops::new(&scenario.geometry),
         }
     }
 
@@ -119,6 +124,7 @@ impl TruthMetrics {
 
 impl TruthObserver for TruthMetrics {
     fn on_truth(&mut self, t: &PlantTruth, phase: Lifecycle) {
+        self.end_stops.push(t);
         if phase != Lifecycle::Active {
             return;
         }

@@ -122,6 +122,8 @@ pub struct HydraulicActuators {
     spool_step: Option<(f64, SpoolStep)>,
     stuck: [bool; 6],
     extra_leakage: [f64; 6],
+    /// The dump valve is open and the pump stopped (a safety stop).
+    dumped: bool,
 }
 
 impl HydraulicActuators {
@@ -163,6 +165,7 @@ impl HydraulicActuators {
             spool_step: None,
             stuck: [false; 6],
             extra_leakage: [0.0; 6],
+            dumped: false,
         };
         let p = parameters;
         let pt = ATMOSPHERIC_PRESSURE;
@@ -249,9 +252,12 @@ impl HydraulicActuators {
     /// Injects `fault` from now on.
     pub fn inject(&mut self, fault: &HydraulicFault) {
         match *fault {
-            HydraulicFault::StuckValve { leg } => {
+            HydraulicFault::StuckValve { leg, opening } => {
                 self.stuck[leg] = true;
                 self.spool_rate[leg] = 0.0;
+                if let Some(x) = opening {
+                    self.spool[leg] = x.clamp(-1.0, 1.0);
+                }
             }
             HydraulicFault::LeakingLeg { leg, conductance } => {
                 self.extra_leakage[leg] += conductance;
@@ -260,6 +266,17 @@ impl HydraulicActuators {
                 self.parameters.supply.pressure = pressure;
             }
         }
+    }
+
+    /// Opens the dump valve and stops the pump, for good: the supply falls
+    /// to tank through the dump orifice.
+    pub fn dump(&mut self) {
+        self.dumped = true;
+    }
+
+    /// Whether the supply has been dumped.
+    pub fn is_dumped(&self) -> bool {
+        self.dumped
     }
 
     /// Sets the oil temperature [°C]; viscosity, leakage and viscous

@@ -70,4 +70,13 @@ impl Actuators for HydraulicActuators {
         HydraulicActuators::inject(self, fault);
         true
     }
+
+    fn has_supply_dump(&self) -> bool {
+        true
+    }
+
+    fn dump_supply(&mut self) -> bool {
+        self.dump();
+        true
+    }
 }

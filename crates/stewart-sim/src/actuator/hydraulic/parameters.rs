@@ -134,6 +134,7 @@ struct SupplyFile {
     accumulator_precharge_mpa: f64,
     polytropic_exponent: f64,
     line_volume_l: f64,
+    dump_flow_l_per_min_at_1mpa: f64,
 }
 
 #[derive(Deserialize)]
@@ -299,6 +300,12 @@ impl HydraulicParameters {
             10.0,
         )?;
         check.within(
+            "supply.dump_flow_l_per_min_at_1mpa",
+            s.dump_flow_l_per_min_at_1mpa,
+            1.0,
+            1e4,
+        )?;
+        check.within(
             "supply.accumulator_volume_l",
             s.accumulator_volume_l,
             0.0,
@@ -370,6 +377,7 @@ impl HydraulicParameters {
                 accumulator_precharge: s.accumulator_precharge_mpa * 1e6 + ATM,
                 polytropic_exponent: s.polytropic_exponent,
                 line_volume: s.line_volume_l * 1e-3,
+                dump_coefficient: s.dump_flow_l_per_min_at_1mpa * LITRE_PER_MIN / 1e3,
             },
             substeps: f.integration.substeps,
         })

@@ -1,6 +1,7 @@
 //! The supply shared by the six legs: a pressure-compensated pump limited in
-//! flow, a relief valve, and the accumulator and line that hold pressure up
-//! while demand exceeds the pump.
+//! flow, a relief valve, the accumulator and line that hold pressure up
+//! while demand exceeds the pump, and the dump valve that a safety stop opens
+//! to take the pressure away.
 
 use super::oil::Oil;
 
@@ -26,6 +27,11 @@ pub struct Supply {
     pub polytropic_exponent: f64,
     /// Oil volume of the supply line and manifold [m³].
     pub line_volume: f64,
+    /// Orifice coefficient of the open dump valve, supply to tank
+    /// [m³/(s·√Pa)]. A safety stop opens it and stops the pump: the supply
+    /// falls to tank and the legs sink through their valves onto their
+    /// cushions.
+    pub dump_coefficient: f64,
 }
 
 impl Supply {

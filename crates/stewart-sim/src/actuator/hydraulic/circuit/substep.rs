@@ -31,16 +31,27 @@ impl HydraulicActuators {
         });
         let ps = self.supply_pressure;
         let pt = ATMOSPHERIC_PRESSURE;
-        let (pump, pump_slope) = p.supply.pump(ps);
+        let (pump, pump_slope) = if self.dumped {
+            (0.0, 0.0)
+        } else {
+            p.supply.pump(ps)
+        };
         let (relief, relief_slope) = p.supply.relief(ps);
         let (pilot, pilot_slope) = orifice::flow(
             p.valve.pilot_coefficient(),
             ps - pt,
             p.valve.laminar_transition,
         );
-        // Supply to tank directly: relief and the six pilot stages.
-        let supply_tank = relief + 6.0 * pilot;
-        let supply_tank_slope = relief_slope + 6.0 * pilot_slope;
+        let dump_coefficient = if self.dumped {
+            p.supply.dump_coefficient
+        } else {
+            0.0
+        };
+        let (dump, dump_slope) =
+            orifice::flow(dump_coefficient, ps - pt, p.valve.laminar_transition);
+        // Supply to tank directly: relief, dump and the six pilot stages.
+        let supply_tank = relief + dump + 6.0 * pilot;
+        let supply_tank_slope = relief_slope + dump_slope + 6.0 * pilot_slope;
         let mut supply_inflow = pump - supply_tank;
         let mut supply_slope = pump_slope - supply_tank_slope;
         let flows: [LegFlows; 6] = std::array::from_fn(|i| self.leg_flows(i, lengths[i], ps));
@@ -103,17 +114,33 @@ impl HydraulicActuators {
         let g0 = p.valve.land_leakage();
         let x = self.spool[i];
         let (open_p, open_n) = (k * x.max(0.0), k * (-x).max(0.0));
-        // Cushions restrict the flow out of a chamber near its end of stroke.
+        // Cushions restrict the flow out of a chamber near its end of stroke,
+        // to tank or (with the supply below the chamber, as after a dump)
+        // back through the supply land; the flow in passes their check valve.
         let extension = length - self.length_min[i];
         let cyl = &p.cylinder;
-        let out_a = orifice::in_series(open_n, cyl.cushion(extension, k));
-        let out_b = orifice::in_series(open_p, cyl.cushion(self.stroke[i] - extension, k));
+        let cushion_a = cyl.cushion(extension, k);
+        let cushion_b = cyl.cushion(self.stroke[i] - extension, k);
+        let out_a = orifice::in_series(open_n, cushion_a);
+        let out_b = orifice::in_series(open_p, cushion_b);
+        let (in_a, in_b) = (
+            if pa > ps {
+                orifice::in_series(open_p, cushion_a)
+            } else {
+                open_p
+            },
+            if pb > ps {
+                orifice::in_series(open_n, cushion_b)
+            } else {
+                open_n
+            },
+        );
         let land = |coefficient: f64, drop: f64| {
             let (q, slope) = orifice::flow(coefficient, drop, transition);
             (q + g0 * drop, slope + g0)
         };
-        let (q_sa, s_sa) = land(open_p, ps - pa);
-        let (q_sb, s_sb) = land(open_n, ps - pb);
+        let (q_sa, s_sa) = land(in_a, ps - pa);
+        let (q_sb, s_sb) = land(in_b, ps - pb);
         let (q_at, s_at) = land(out_a, pa - pt);
         let (q_bt, s_bt) = land(out_b, pb - pt);
         let g_in = (cyl.internal_leakage + self.extra_leakage[i]) / self.viscosity_ratio;
