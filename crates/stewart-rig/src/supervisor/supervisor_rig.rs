@@ -224,8 +224,8 @@ impl<R: Rig> Supervisor<R> {
         }
     }
 
-    /// True on the parking move's first period (no event raised since the
-    /// fault but the fault itself).
+    /// True until a leg has been found not driven (and the supply dumped)
+    /// in this parking move.
     fn parking_started(&self) -> bool {
         !self.events.iter().any(|e| {
             matches!(
