@@ -17,7 +17,7 @@ use crate::sample::{SensorSample, ValveCommand};
 enum Move {
     Park,
     Brake { faulted: [bool; 6] },
-    Sink,
+    Settle,
 }
 
 /// One period of the move.
@@ -32,7 +32,7 @@ pub(crate) struct Step {
     pub undriven: Option<(usize, f64)>,
 }
 
-/// State of one parking move, brake or sink.
+/// State of one parking move, brake or settle.
 #[derive(Debug, Clone)]
 pub(crate) struct Parking {
     kind: Move,
@@ -40,7 +40,7 @@ pub(crate) struct Parking {
     reference: Vector6<f64>,
     hold: Vector6<f64>,
     started: f64,
-    /// Since when every leg has stood still (sink) [s].
+    /// Since when every leg has stood still (settle) [s].
     still_since: Option<f64>,
 }
 
@@ -66,9 +66,9 @@ impl Parking {
         }
     }
 
-    /// Turns the move into a sink from `sample` on (after a supply dump).
-    pub(crate) fn sink(&mut self, sample: &SensorSample) {
-        self.kind = Move::Sink;
+    /// Turns the move into a settle from `sample` on (after a supply dump).
+    pub(crate) fn settle(&mut self, sample: &SensorSample) {
+        self.kind = Move::Settle;
         self.started = sample.time;
     }
 
@@ -114,7 +114,7 @@ impl Parking {
                     undriven: None,
                 }
             }
-            Move::Sink => {
+            Move::Settle => {
                 // Every valve centred: with the supply dumped only the
                 // undriven leg moves, as its jammed spool lets the load's oil
                 // out, onto its end cushion; the others hold their oil.

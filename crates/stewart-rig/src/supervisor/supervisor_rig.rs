@@ -226,7 +226,7 @@ impl<R: Rig> Supervisor<R> {
 
     /// True until a leg has been found not driven (and the supply dumped)
     /// in this parking move.
-    fn parking_started(&self) -> bool {
+    fn none_found_undriven(&self) -> bool {
         !self.events.iter().any(|e| {
             matches!(
                 e.reason,
@@ -247,7 +247,7 @@ impl<R: Rig> Supervisor<R> {
         faulted
     }
 
-    /// The command of the parking move (or of the brake, or of the sink
+    /// The command of the parking move (or of the brake, or of the settle
     /// after a dump) for `sample`, and whether it is over. Call after
     /// [`Rig::park`].
     pub fn parking_command(&mut self, sample: &SensorSample) -> (ValveCommand, bool) {
@@ -277,7 +277,9 @@ impl<R: Rig> Supervisor<R> {
         // command faster than the parking speed is not driven either: no
         // need to wait for it to leave the parking move.
         let runaway = match self.fault.as_ref().map(|f| (f.leg, &f.reason)) {
-            Some((Some(leg), &FaultReason::FollowingError { error })) if self.parking_started() => {
+            Some((Some(leg), &FaultReason::FollowingError { error }))
+                if self.none_found_undriven() =>
+            {
                 let rate = sample.leg_rate[leg - 1];
                 (error * rate < 0.0 && rate.abs() > self.config.park_speed)
                     .then_some((leg - 1, error))
@@ -295,7 +297,7 @@ impl<R: Rig> Supervisor<R> {
         if info.supply_dump && self.inner.dump_supply().is_ok() {
             self.raise(sample.time, None, FaultReason::SupplyDumped);
             let parking = self.parking.as_mut().expect("set above");
-            parking.sink(sample);
+            parking.settle(sample);
             let step = parking.command(sample, &self.config, info.period);
             (step.command, step.done)
         } else {
