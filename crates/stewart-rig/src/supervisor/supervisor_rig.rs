@@ -39,6 +39,8 @@ pub struct Supervisor<R: Rig> {
     window: [VecDeque<(f64, f64)>; 6],
     /// Per leg, whether it has come within the following limit yet.
     following: [bool; 6],
+    /// Whether this parking move has found a leg not driven.
+    undriven_found: bool,
     last_command: Vector6<f64>,
     hold: Vector6<f64>,
     parking: Option<Parking>,
@@ -60,6 +62,7 @@ impl<R: Rig> Supervisor<R> {
             dropped_run: [0; 6],
             window: Default::default(),
             following: [false; 6],
+            undriven_found: false,
             last_command: Vector6::zeros(),
             hold: Vector6::zeros(),
             parking: None,
@@ -224,17 +227,6 @@ impl<R: Rig> Supervisor<R> {
         }
     }
 
-    /// True until a leg has been found not driven (and the supply dumped)
-    /// in this parking move.
-    fn none_found_undriven(&self) -> bool {
-        !self.events.iter().any(|e| {
-            matches!(
-                e.reason,
-                FaultReason::LegNotDriven { .. } | FaultReason::SupplyDumped
-            )
-        })
-    }
-
     /// Legs (0-based) whose own sensor raised an event.
     fn faulted_sensors(&self) -> [bool; 6] {
         let mut faulted = [false; 6];
@@ -277,9 +269,7 @@ impl<R: Rig> Supervisor<R> {
         // command faster than the parking speed is not driven either: no
         // need to wait for it to leave the parking move.
         let runaway = match self.fault.as_ref().map(|f| (f.leg, &f.reason)) {
-            Some((Some(leg), &FaultReason::FollowingError { error }))
-                if self.none_found_undriven() =>
-            {
+            Some((Some(leg), &FaultReason::FollowingError { error })) if !self.undriven_found => {
                 let rate = sample.leg_rate[leg - 1];
                 (error * rate < 0.0 && rate.abs() > self.config.park_speed)
                     .then_some((leg - 1, error))
@@ -289,6 +279,7 @@ impl<R: Rig> Supervisor<R> {
         let Some((leg, error)) = step.undriven.or(runaway) else {
             return (step.command, step.done);
         };
+        self.undriven_found = true;
         self.raise(
             sample.time,
             Some(leg + 1),
